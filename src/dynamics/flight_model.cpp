@@ -77,14 +77,15 @@ void wind_axes(const Vec3& v_unit, const Vec3& up, Vec3& y, Vec3& z) {
 }  // namespace
 
 Vec3 FlightModel::thrust_direction(double t, const Vec3& r, const Vec3& v_rel,
-                                   const LocalVertical& g) const {
+                                   const LocalVertical& g, const Vec3* v_rel_unit,
+                                   double v_rel_speed) const {
   if (mode.on_rail) return rail_direction_pcpf_;
   const SteeringPhase& phase =
       mission_.steering.phases[static_cast<std::size_t>(mode.steering_phase)];
   if (phase.mode == SteeringMode::velocity_relative) {
-    const double v = v_rel.norm();
+    const double v = v_rel_unit ? v_rel_speed : v_rel.norm();
     if (v < 1e-9) return geodesy_.planet().is_flat() ? Vec3::UnitZ() : radial_up(r);
-    const Vec3 x = v_rel / v;
+    const Vec3 x = v_rel_unit ? *v_rel_unit : Vec3(v_rel / v);
     const double eps = phase.epsilon_rad(t), mu = phase.mu_rad(t);
     if (eps == 0.0 && mu == 0.0) return x;  // gravity turn: the wind axes are not needed
     Vec3 y, z;
@@ -99,46 +100,70 @@ Vec3 FlightModel::thrust_direction(double t, const Vec3& r, const Vec3& v_rel,
 }
 
 ForceSample FlightModel::forces(double t, const Vec3& r, const Vec3& v_rel) const {
-  ForceSample f;
-  f.local = geodesy_.local_vertical(r);
-  f.air = mission_.atmosphere.at(f.local.height_m);
-  f.v_air_pcpf_m_s = v_rel;
-  if (!mission_.wind.is_calm()) {
-    const Vec2 w = mission_.wind.velocity_en(f.local.height_m);
+  // NOTE: every quantity is a local, and the sample is filled once at the end. The callees write
+  // their results field by field; copying them into the sample at once (in 16-byte pairs) stalled
+  // on store-to-load forwarding, and members of the returned sample (caller's memory) would be
+  // stored and reloaded around every call in between.
+  const LocalVertical local = geodesy_.local_vertical(r);
+  const AtmosphereState air = mission_.atmosphere.at(local.height_m);
+  Vec3 v_air = v_rel;
+  const bool calm = mission_.wind.is_calm();
+  if (!calm) {
+    const Vec2 w = mission_.wind.velocity_en(local.height_m);
     Vec3 e, n, up;
-    enu_axes(f.local, e, n, up);
-    f.v_air_pcpf_m_s -= w.x() * e + w.y() * n;
+    enu_axes(local, e, n, up);
+    v_air -= w.x() * e + w.y() * n;
   }
-  f.airspeed_m_s = f.v_air_pcpf_m_s.norm();
-  f.mach = f.air.speed_of_sound_m_s > 0.0 ? f.airspeed_m_s / f.air.speed_of_sound_m_s : 0.0;
-  f.dynamic_pressure_Pa = 0.5 * f.air.density_kg_m3 * f.airspeed_m_s * f.airspeed_m_s;
+  const double airspeed = v_air.norm();
+  const double mach = air.speed_of_sound_m_s > 0.0 ? airspeed / air.speed_of_sound_m_s : 0.0;
+  const double q = 0.5 * air.density_kg_m3 * airspeed * airspeed;
+  // The air-relative direction (drag); with no wind v_air = v_rel, so it is also the thrust's
+  // reference direction, computed once for both (the same operations on the same values).
+  const Vec3 x_air = airspeed > 0.0 ? Vec3(v_air / airspeed) : Vec3(Vec3::Zero());
 
+  double thrust = 0.0, mass_flow = 0.0;
   for (const UnitRuntime& u : units) {
     if (!u.burning) continue;
-    const double tau = t - u.ignition_time_s;
-    f.thrust_N += u.unit.thrust(tau, f.air.pressure_Pa);
-    f.mass_flow_kg_s += u.unit.mass_flow(tau);
+    const ThrustAndMassFlow tm =
+        u.unit.thrust_and_mass_flow(t - u.ignition_time_s, air.pressure_Pa);
+    thrust += tm.thrust_N;
+    mass_flow += tm.mass_flow_kg_s;
   }
-  if (f.thrust_N > 0.0) f.force_pcpf_N = f.thrust_N * thrust_direction(t, r, v_rel, f.local);
+  Vec3 force = Vec3::Zero();
+  if (thrust > 0.0)
+    force = thrust * thrust_direction(t, r, v_rel, local, calm ? &x_air : nullptr, airspeed);
 
+  double drag = 0.0, lift = 0.0, side = 0.0;
   const Aerodynamics& aero =
       mission_.vehicle.stages[static_cast<std::size_t>(mode.stage)].aerodynamics;
-  if (f.dynamic_pressure_Pa > 0.0 && f.airspeed_m_s > 0.0) {
-    const double qS = f.dynamic_pressure_Pa * aero.reference_area_m2;
-    f.drag_N = qS * aero.drag_coefficient(f.mach, mode.power_on) +
-               f.dynamic_pressure_Pa * mode.parachute_cd_area_m2;
-    f.lift_N = qS * aero.lift_coefficient(f.mach);
-    f.side_force_N = qS * aero.side_force_coefficient(f.mach);
-    const Vec3 x = f.v_air_pcpf_m_s / f.airspeed_m_s;
-    if (f.lift_N == 0.0 && f.side_force_N == 0.0) {
-      f.force_pcpf_N -= f.drag_N * x;  // NOTE: drag alone needs no lateral axes
+  if (q > 0.0 && airspeed > 0.0) {
+    const double qS = q * aero.reference_area_m2;
+    drag = qS * aero.drag_coefficient(mach, mode.power_on) + q * mode.parachute_cd_area_m2;
+    lift = qS * aero.lift_coefficient(mach);
+    side = qS * aero.side_force_coefficient(mach);
+    const Vec3& x = x_air;
+    if (lift == 0.0 && side == 0.0) {
+      force -= drag * x;  // NOTE: drag alone needs no lateral axes
     } else {
       Vec3 y, z;
       wind_axes(x, radial_up(r), y, z);
       // Seed eq. 11: f_a,srv = (−D, f_y, −L).
-      f.force_pcpf_N += -f.drag_N * x + f.side_force_N * y - f.lift_N * z;
+      force += -drag * x + side * y - lift * z;
     }
   }
+  ForceSample f;
+  f.force_pcpf_N = force;
+  f.thrust_N = thrust;
+  f.drag_N = drag;
+  f.lift_N = lift;
+  f.side_force_N = side;
+  f.mass_flow_kg_s = mass_flow;
+  f.local = local;
+  f.air = air;
+  f.v_air_pcpf_m_s = v_air;
+  f.airspeed_m_s = airspeed;
+  f.mach = mach;
+  f.dynamic_pressure_Pa = q;
   return f;
 }
 
@@ -209,21 +234,31 @@ double FlightModel::rail_acceleration(double t, const State& x) const {
 void FlightModel::cartesian_rhs(const State& x, State& dxdt, double t) const {
   const Vec3 r_icp(x[0], x[1], x[2]), v_icp(x[3], x[4], x[5]);
   const double m = x[6];
-  const Mat3 C = C_pcpf_icp(planet(), t);
-  const Vec3 r = C * r_icp;
-  const Vec3 v_rel = C * (v_icp - omega_.cross(r_icp));
   Vec3 a_icp;
   double mass_flow;
   if (mode.on_rail) {
+    const Mat3 C = C_pcpf_icp(planet(), t);
+    const Vec3 r = C * r_icp;
+    const Vec3 v_rel = C * (v_icp - omega_.cross(r_icp));
     ForceSample f;
     const Vec3 a_rel = constrain_to_rail(free_relative_acceleration(t, r, v_rel, m, &f), v_rel,
                                          rail_direction_pcpf_, mode.lifted_off);
     a_icp = C.transpose() * (a_rel + 2.0 * omega_.cross(v_rel) + omega_.cross(omega_.cross(r)));
     mass_flow = f.mass_flow_kg_s;
   } else {
-    const ForceSample f = forces(t, r, v_rel);
-    // NOTE: the field is axisymmetric about the spin axis, so gravitation in ICP needs no rotation.
-    a_icp = C.transpose() * (f.force_pcpf_N / m) + gravitation_.acceleration(r_icp);
+    // NOTE: off the rail every model is axisymmetric about the spin axis: gravitation, the
+    // atmosphere and the wind by height, the geodetic height and latitude, the ENU axes from the
+    // position's own longitude, thrust along the velocity or the ENU axes. So the forces are
+    // evaluated in ICP axes directly, from the Earth-relative velocity v_icp − ω × r_icp, without
+    // the rotation C_pcpf_icp(t) there and back: exact (it only rounds differently), and it takes
+    // the sine and cosine of ω t off the right-hand side (tested against the PCPF path). The rail
+    // is fixed in PCPF, hence the PCPF path above; a flat planet does not rotate (ICP = PCPF).
+    // Gravitation is evaluated first: independent of the forces, its square root and division
+    // then overlap with theirs.
+    const Vec3 v_rel_icp = v_icp - omega_.cross(r_icp);
+    const Vec3 g_icp = gravitation_.acceleration(r_icp);
+    const ForceSample f = forces(t, r_icp, v_rel_icp);
+    a_icp = f.force_pcpf_N / m + g_icp;
     mass_flow = f.mass_flow_kg_s;
   }
   dxdt = {v_icp.x(), v_icp.y(), v_icp.z(), a_icp.x(), a_icp.y(), a_icp.z(), -mass_flow};
@@ -231,16 +266,22 @@ void FlightModel::cartesian_rhs(const State& x, State& dxdt, double t) const {
 
 namespace {
 
-void check_flight_path_state(const State& x) {
-  if (!(x[3] > 1e-9))
+// Throws where the flight-path formulation is singular: speed v (m/s) and the cosines of the
+// flight-path angle φ and of the geocentric latitude δ.
+void check_flight_path_state(double speed_m_s, double cos_flight_path, double cos_latitude) {
+  if (!(speed_m_s > 1e-9))
     throw DomainError("flight-path formulation is singular at v = 0 (use the Cartesian one)");
-  if (std::abs(std::cos(x[5])) < 1e-12)
+  if (std::abs(cos_flight_path) < 1e-12)
     throw DomainError(
         "flight-path formulation is singular at phi = +-90 deg: the azimuth A is undefined (use "
         "the "
         "Cartesian one)");
-  if (std::abs(std::cos(x[2])) < 1e-12)
+  if (std::abs(cos_latitude) < 1e-12)
     throw DomainError("flight-path formulation is singular at the poles (delta = +-90 deg)");
+}
+
+void check_flight_path_state(const State& x) {
+  check_flight_path_state(x[3], std::cos(x[5]), std::cos(x[2]));
 }
 
 }  // namespace
@@ -266,10 +307,11 @@ State FlightModel::flight_path_to_cartesian(double t, const State& fp) const {
 }
 
 void FlightModel::flight_path_rhs(const State& x, State& dxdt, double t) const {
-  check_flight_path_state(x);
   const double r = x[0], l = x[1], delta = x[2], v = x[3], A = x[4], phi = x[5], m = x[6];
   const double sd = std::sin(delta), cd = std::cos(delta), sA = std::sin(A), cA = std::cos(A),
                sp = std::sin(phi), cp = std::cos(phi);
+  // NOTE: the singularity checks use the cosines just computed (the same values as their own).
+  check_flight_path_state(v, cp, cd);
   const double w = planet().rotation_rate_rad_s;
   // Position and velocity in PCPF for the force model.
   const double sl = std::sin(l), cl = std::cos(l);
@@ -283,13 +325,14 @@ void FlightModel::flight_path_rhs(const State& x, State& dxdt, double t) const {
   const Vec3 z_v = -cp * up + sp * sA * east + sp * cA * north;
   const double fx = f.force_pcpf_N.dot(x_v) / m, fy = f.force_pcpf_N.dot(y_v) / m,
                fz = f.force_pcpf_N.dot(z_v) / m;
-  const GravitationComponents g = gravitation_.components(r_pcpf);
+  // NOTE: r, sin δ, cos δ are the state's own; components(r_pcpf) would recover them from r_pcpf.
+  const GravitationComponents g = gravitation_.components_at(r, sd, cd);
   const double gc = g.radial_inward_m_s2, gd = g.north_m_s2;
   const double rw2 = r * w * w;
   // Seed eqs. 31–33 (eq. 31's centrifugal sign from eq. 28), per unit mass.
   const double v_dot = fx - gc * sp + gd * cA * cp - rw2 * cd * (cA * sd * cp - cd * sp);
   const double A_dot = (fy - gd * sA - 2.0 * v * w * (cA * cd * sp - sd * cp) + rw2 * sA * sd * cd +
-                        v * v / r * sA * std::tan(delta) * cp * cp) /
+                        v * v / r * sA * (sd / cd) * cp * cp) /
                        (v * cp);
   const double phi_dot = (-fz - gc * cp - gd * cA * sp + 2.0 * v * w * sA * cd + v * v / r * cp +
                           rw2 * cd * (cA * sd * sp + cd * cp)) /

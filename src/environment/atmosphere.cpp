@@ -51,7 +51,24 @@ constexpr std::array<double, 13> kMolarMassRatio = {
     1.000000, 0.999996, 0.999989, 0.999971, 0.999941, 0.999909, 0.999870,
     0.999829, 0.999786, 0.999741, 0.999694, 0.999641, 0.999579};
 
-// Pressure in layer b at geopotential height h (m'), given the layer base pressure.
+// Per-layer constants of the run-time pressure formula (see Us1976Atmosphere::at), exact to
+// double rounding at compile time: the exponent −g0 M0 / (R* L) of a gradient layer, 1 / T_b, and
+// the isothermal coefficient −g0 M0 / (R* T_b) in 1/m'.
+constexpr std::array<double, kLayers> layer_constants(int which) {
+  std::array<double, kLayers> c{};
+  for (int b = 0; b < kLayers; ++b) {
+    if (which == 0) c[b] = kLayerLapse[b] == 0.0 ? 0.0 : -kHydrostatic / kLayerLapse[b];
+    if (which == 1) c[b] = 1.0 / kLayerBaseT[b];
+    if (which == 2) c[b] = -kHydrostatic / kLayerBaseT[b];
+  }
+  return c;
+}
+constexpr std::array<double, kLayers> kLayerExponent = layer_constants(0);    // 1
+constexpr std::array<double, kLayers> kLayerInvBaseT = layer_constants(1);    // 1/K
+constexpr std::array<double, kLayers> kLayerIsothermal = layer_constants(2);  // 1/m'
+
+// Pressure in layer b at geopotential height h (m'), given the layer base pressure (Pa): the
+// defining formula of eqs. 33a/33b as printed (it builds the base pressures).
 double layer_pressure(int b, double base_p, double h) {
   const double lapse = kLayerLapse[b];
   const double tb = kLayerBaseT[b];
@@ -291,11 +308,24 @@ AtmosphereState Us1976Atmosphere::at(double geometric_height_m) const {
   AtmosphereState s;
   if (z <= kLowerModelTop_m) {
     const double h = geopotential_height(z);
-    int b = kLayers - 1;
-    while (b > 0 && h < kLayerBaseH[b]) --b;
-    const double tm = kLayerBaseT[b] + kLayerLapse[b] * (h - kLayerBaseH[b]);
-    s.pressure_Pa = layer_pressure(b, base_pressures()[b], h);
-    s.density_kg_m3 = s.pressure_Pa * kM0 / (kRstar * tm);
+    // NOTE: the layer is the number of layer bases above the first at or below h, counted without
+    // branches (the same layer as a search down from the top).
+    int b = 0;
+    for (int i = 1; i < kLayers; ++i) b += h >= kLayerBaseH[i] ? 1 : 0;
+    const double dh = h - kLayerBaseH[b];
+    const double tm = kLayerBaseT[b] + kLayerLapse[b] * dh;
+    // NOTE: rho / p = M0 / (R* T_M) is formed beside the pressure, off its dependency chain.
+    const double density_per_pressure = kM0 / (kRstar * tm);
+    const double base_p = base_pressures()[b];
+    // Eq. 33a, p = p_b (T_b / T_M)^(g0 M0 / (R* L)), as p_b exp(k ln(T_M / T_b)) with the exponent
+    // k and 1 / T_b precomputed; eq. 33b, p = p_b exp(−g0 M0 (h − H_b) / (R* T_b)), likewise.
+    // NOTE: cheaper than pow of a quotient (no division, no pow), and as accurate: ln's absolute
+    // error of about 2e-16 times |k| <= 34.2 stays below 1e-14 relative in p (tested against the
+    // printed formula to 1e-12 at every layer).
+    s.pressure_Pa = kLayerLapse[b] == 0.0
+                        ? base_p * std::exp(kLayerIsothermal[b] * dh)
+                        : base_p * std::exp(kLayerExponent[b] * std::log(tm * kLayerInvBaseT[b]));
+    s.density_kg_m3 = s.pressure_Pa * density_per_pressure;
     double ratio = 1.0;
     if (z > 80000.0) {
       const double x = (z - 80000.0) / 500.0;

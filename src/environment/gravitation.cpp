@@ -33,16 +33,18 @@ Vec3 Gravitation::acceleration(const Vec3& r) const {
   Vec3 g = -mu_r3 * r;
   if (kind_ == GravitationKind::inverse_square) return g;
 
-  const double s = r.z() / rn;  // sin of the geocentric latitude
-  const double s2 = s * s;
-  const double ar = a_ / rn;
-  const double ar2 = ar * ar;
+  // NOTE: sin²δ = z²/r² and (a/r)² = a²/r² come from r² itself, so that the zonal factors below
+  // are formed while the square root and the division for μ/r³ are still in flight.
+  const double inv_r2 = 1.0 / r2;
+  const double s2 = r.z() * r.z() * inv_r2;  // sin² of the geocentric latitude
+  const double ar2 = a_ * a_ * inv_r2;
   // J2 (Vallado eq. 8-31; NESC Vol. II).
   double fxy = 1.0 - 1.5 * j2_ * ar2 * (5.0 * s2 - 1.0);
   double fz = 1.0 - 1.5 * j2_ * ar2 * (5.0 * s2 - 3.0);
   double gz_extra = 0.0;
   if (j3_ != 0.0) {
     // NOTE: the J3 z-term has a piece not proportional to z (the pear shape), kept apart.
+    const double s = r.z() / rn, ar = a_ / rn;
     const double k = 2.5 * j3_ * ar2 * ar;
     fxy += k * (3.0 * s - 7.0 * s2 * s);
     fz += k * (6.0 * s - 7.0 * s2 * s);
@@ -64,8 +66,16 @@ GravitationComponents Gravitation::components(const Vec3& r) const {
   if (flat_) throw DomainError("gravitation components g_c, g_delta need a round planet");
   const double rn = r.norm();
   if (!(rn > 0.0)) throw DomainError("gravitation: position at the planet centre");
+  return components_at(rn, r.z() / rn, std::hypot(r.x(), r.y()) / rn);
+}
+
+GravitationComponents Gravitation::components_at(double radius_m, double sin_latitude,
+                                                 double cos_latitude) const {
+  const double rn = radius_m, s = sin_latitude, c = cos_latitude;
+  require_finite(rn, "gravitation: radius");
+  if (flat_) throw DomainError("gravitation components g_c, g_delta need a round planet");
+  if (!(rn > 0.0)) throw DomainError("gravitation: position at the planet centre");
   if (kind_ == GravitationKind::uniform) return {g0_, 0.0};
-  const double s = r.z() / rn, c = std::hypot(r.x(), r.y()) / rn;
   const double ar = a_ / rn;
   // Legendre polynomials P_n(s) and their derivatives dP_n/ds.
   const double p2 = 0.5 * (3.0 * s * s - 1.0), dp2 = 3.0 * s;

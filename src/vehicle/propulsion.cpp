@@ -20,8 +20,7 @@ double IntegratedProfile::integral(double tau) const {
   if (tau <= 0.0) return 0.0;
   if (tau <= x.front()) return y.front() * tau;
   if (tau >= x.back()) return cumulative_.back() + y.back() * (tau - x.back());
-  const std::size_t i =
-      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), tau) - x.begin()) - 1;
+  const std::size_t i = table_.upper_index(tau) - 1;
   return cumulative_[i] + 0.5 * (y[i] + table_(tau)) * (tau - x[i]);
 }
 
@@ -128,6 +127,19 @@ double PropulsionUnit::thrust(double tau, double ambient_pressure_Pa) const {
 double PropulsionUnit::mass_flow(double tau) const {
   if (solid_) return thrust_scale_ * profile_.value(tau / time_scale_) / exhaust_speed_;
   return max_mass_flow_ * profile_.value(tau);
+}
+
+ThrustAndMassFlow PropulsionUnit::thrust_and_mass_flow(double tau,
+                                                       double ambient_pressure_Pa) const {
+  // NOTE: the same expressions as thrust() and mass_flow(), evaluated in the same order, so that
+  // the results are those of the two calls bit for bit.
+  if (solid_) {
+    const double thrust_N = thrust_scale_ * profile_.value(tau / time_scale_);
+    return {thrust_N, thrust_N / exhaust_speed_};
+  }
+  const double eta = profile_.value(tau);
+  return {std::max(0.0, eta * vacuum_thrust_ - ambient_pressure_Pa * exit_area_),
+          max_mass_flow_ * eta};
 }
 
 double PropulsionUnit::propellant_consumed(double tau) const {

@@ -10,7 +10,9 @@
 // rayference/ussa1976 (rows below 86 km).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -611,4 +613,75 @@ TEST(AtmosphereWrapper, RejectsBadScaleAndBadInput) {
 }
 
 }  // namespace
+}  // namespace ascent
+
+// ------------------------------------------------------------------------------------------------
+// US 1976 below 86 km: the run-time formulation against the defining formula as printed.
+
+namespace ascent {
+namespace {
+
+// Eqs. 33a/33b as printed, with pow of the temperature ratio: the formula at() evaluated before
+// its pressure was rewritten as exp(k ln(T_M / T_b)) with precomputed constants.
+AtmosphereState us1976_lower_direct(double z) {
+  constexpr double kHydro = kUs1976Gravity * kUs1976SeaLevelMolarMass / kUs1976GasConstant;
+  const double base_h[7] = {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0};
+  const double lapse[7] = {-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -2.0e-3};
+  double base_t[7], base_p[7];
+  auto pressure = [&](int b, double pb, double h) {
+    if (lapse[b] == 0.0) return pb * std::exp(-kHydro * (h - base_h[b]) / base_t[b]);
+    return pb * std::pow(base_t[b] / (base_t[b] + lapse[b] * (h - base_h[b])), kHydro / lapse[b]);
+  };
+  base_t[0] = 288.15;
+  base_p[0] = 101325.0;
+  for (int b = 1; b < 7; ++b) {
+    base_t[b] = base_t[b - 1] + lapse[b - 1] * (base_h[b] - base_h[b - 1]);
+    base_p[b] = pressure(b - 1, base_p[b - 1], base_h[b]);
+  }
+  const double h = geopotential_height(z);
+  int b = 6;
+  while (b > 0 && h < base_h[b]) --b;
+  const double tm = base_t[b] + lapse[b] * (h - base_h[b]);
+  AtmosphereState s;
+  s.pressure_Pa = pressure(b, base_p[b], h);
+  s.density_kg_m3 = s.pressure_Pa * kUs1976SeaLevelMolarMass / (kUs1976GasConstant * tm);
+  s.temperature_K = tm;  // molecular-scale; the M/M0 factor above 80 km is not part of this test
+  return s;
+}
+
+}  // namespace
+
+TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaTo1e12) {
+  const Us1976Atmosphere atm;
+  std::vector<double> heights;
+  for (double z = -5000.0; z <= 86000.0; z += 7.3) heights.push_back(z);
+  // Layer bases (geometric) and their floating-point neighbours, on both sides.
+  for (double H : {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0}) {
+    const double zb = geometric_from_geopotential(H);
+    for (double z : {zb, std::nextafter(zb, -1e300), std::nextafter(zb, 1e300), zb - 1e-3,
+                     zb + 1e-3, zb - 0.5, zb + 0.5})
+      heights.push_back(z);
+  }
+  heights.push_back(-5000.0);
+  heights.push_back(86000.0);
+  double worst_p = 0.0, worst_rho = 0.0;
+  for (double z : heights) {
+    const AtmosphereState got = atm.at(z), want = us1976_lower_direct(z);
+    const double ep = std::fabs(got.pressure_Pa / want.pressure_Pa - 1.0);
+    const double er = std::fabs(got.density_kg_m3 / want.density_kg_m3 - 1.0);
+    worst_p = std::max(worst_p, ep);
+    worst_rho = std::max(worst_rho, er);
+    EXPECT_LE(ep, 1e-12) << "p at z = " << z;
+    EXPECT_LE(er, 1e-12) << "rho at z = " << z;
+    // The molecular-scale temperature (through the speed of sound) is formed exactly as before.
+    EXPECT_NEAR(molecular_temperature(got), want.temperature_K, 1e-12 * want.temperature_K)
+        << "T_M at z = " << z;
+  }
+  // NOTE: the expected level is 1e-14 (ln's rounding times |k| <= 34.2); 1e-12 is the criterion.
+  EXPECT_LT(worst_p, 1e-13);
+  EXPECT_LT(worst_rho, 1e-13);
+  std::printf("US 1976 < 86 km, exp/log form vs pow: worst rel. p %.2e, rho %.2e (%zu heights)\n",
+              worst_p, worst_rho, heights.size());
+}
+
 }  // namespace ascent

@@ -1,6 +1,8 @@
 // Geodetic <-> PCPF conversions (GeographicLib, Karney 2011) and geocentric latitude.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "ascent/environment/frames.hpp"
@@ -107,4 +109,55 @@ TEST(Geodesy, FastLocalVerticalAgreesWithGeographicLib) {
   const LocalVertical pole = geo.local_vertical(Vec3(0, 0, -6356752.314245 - 100.0));
   EXPECT_NEAR(pole.height_m, 100.0, 1e-6);
   EXPECT_EQ(pole.sin_latitude, -1.0);
+}
+
+TEST(Geodesy, FastLocalVerticalDenseSweepAndFarAndNearPoints) {
+  // A denser sweep than above (every 1.5° of latitude, heights to the Moon's distance) against
+  // GeographicLib's exact reverse; the homogeneous form must keep Bowring's accuracy everywhere.
+  for (const Planet& planet : {earth_wgs84(), mars()}) {
+    const Geodesy geo(planet);
+    double worst_h = 0.0, worst_s = 0.0;
+    for (double lat = -89.25; lat <= 89.25; lat += 1.5) {
+      for (double lon : {-179.9, -90.0, 12.5, 77.7}) {
+        for (double h : {-20e3, -1.0, 0.0, 0.5, 100.0, 5e3, 12e3, 86e3, 2e6, 36e6, 384e6}) {
+          const Geodetic g{lat * kDegToRad, lon * kDegToRad, h};
+          const Vec3 r = geo.to_pcpf(g);
+          const LocalVertical v = geo.local_vertical(r);
+          const Geodetic ref = geo.to_geodetic(r);
+          // NOTE: 1e-8 m near the surface, plus a few ulp of |r| far out (both are rounding).
+          const double dh = std::abs(v.height_m - ref.height_m);
+          EXPECT_LE(dh, 1e-8 + 1e-15 * std::abs(ref.height_m))
+              << planet.name << " " << lat << " " << lon << " " << h;
+          if (std::abs(h) < 1e7) worst_h = std::max(worst_h, dh);
+          worst_s = std::max({worst_s, std::abs(v.sin_latitude - std::sin(ref.latitude_rad)),
+                              std::abs(v.cos_latitude - std::cos(ref.latitude_rad))});
+          EXPECT_NEAR(v.sin_latitude * v.sin_latitude + v.cos_latitude * v.cos_latitude, 1.0,
+                      1e-15);
+        }
+      }
+    }
+    EXPECT_LT(worst_h, 1e-8) << planet.name;
+    EXPECT_LT(worst_s, 1e-15) << planet.name;
+  }
+  // Beyond |r| = 1e10 and within 1e-10 of the centre, in units of 2^22 m (WGS-84's scale), the
+  // normalised iteration takes over: the two forms agree across the switch, never NaN.
+  const Geodesy geo(earth_wgs84());
+  for (const Vec3& d : {Vec3(0.6, 0.0, 0.8), Vec3(-0.3, 0.4, -0.866), Vec3(1.0, 1e-3, 1e-9)}) {
+    const Vec3 dir = d.normalized();
+    for (double radius : {1e10 * 4194304.0, 1e-10 * 4194304.0}) {
+      const LocalVertical in = geo.local_vertical(radius * (1.0 - 1e-6) * dir);
+      const LocalVertical out = geo.local_vertical(radius * (1.0 + 1e-6) * dir);
+      EXPECT_TRUE(std::isfinite(in.height_m) && std::isfinite(out.height_m)) << radius;
+      EXPECT_NEAR(in.sin_latitude, out.sin_latitude, 1e-9) << radius;
+      EXPECT_NEAR(in.cos_latitude, out.cos_latitude, 1e-9) << radius;
+      EXPECT_NEAR(out.sin_latitude * out.sin_latitude + out.cos_latitude * out.cos_latitude, 1.0,
+                  1e-15);
+      if (radius > 1.0) {
+        const Geodetic ref = geo.to_geodetic(radius * (1.0 + 1e-6) * dir);
+        EXPECT_NEAR(out.height_m / ref.height_m, 1.0, 1e-15);
+        EXPECT_NEAR(out.sin_latitude, std::sin(ref.latitude_rad), 1e-15);
+        EXPECT_NEAR(in.sin_latitude, out.sin_latitude, 1e-15);
+      }
+    }
+  }
 }

@@ -164,3 +164,19 @@ TEST(Planet, PresetsCarryThePublishedConstants) {
   EXPECT_NEAR(mars().surface_gravity_m_s2, 3.71, 0.01);
   EXPECT_NEAR(moon().surface_gravity_m_s2, 1.62, 0.01);
 }
+
+TEST(Gravitation, ComponentsFromRadiusAndLatitudeMatchComponentsFromPosition) {
+  const Gravitation g(earth_wgs84_j4(), GravitationKind::zonal);
+  for (double d : {-1.2, -0.4, 0.0, 0.3, 1.1}) {
+    for (double r : {6.37e6, 7.0e6, 4.2e7}) {
+      const GravitationComponents a = g.components(from_spherical({r, 0.7, d}));
+      const GravitationComponents b = g.components_at(r, std::sin(d), std::cos(d));
+      EXPECT_NEAR(b.radial_inward_m_s2, a.radial_inward_m_s2, 1e-15 * a.radial_inward_m_s2);
+      EXPECT_NEAR(b.north_m_s2, a.north_m_s2, 1e-13 * std::abs(a.north_m_s2) + 1e-18);
+    }
+  }
+  EXPECT_THROW(g.components_at(0.0, 0.0, 1.0), DomainError);
+  EXPECT_THROW(g.components_at(NAN, 0.0, 1.0), DomainError);
+  EXPECT_THROW(Gravitation(flat_earth(), GravitationKind::uniform).components_at(1.0, 0.0, 1.0),
+               DomainError);
+}

@@ -4,9 +4,10 @@
 // A.5): m dv/dt = f_aero + f_thrust + m g, with ṁ = −Σ ṁ_units; the reactive thrust is a force.
 //
 //  - Cartesian (primary): state (r_icp, v_icp, m). Gravitation from the planet's field in ICP,
-//  thrust
-//    and aerodynamic forces built in PCPF from the Earth- and air-relative velocities
-//    v_rel = v_icp − ω × r_icp and v_air = v_rel − v_wind, rotated to ICP. No singularities.
+//    thrust and aerodynamic forces from the Earth- and air-relative velocities
+//    v_rel = v_icp − ω × r_icp and v_air = v_rel − v_wind. Every model is axisymmetric about the
+//    spin axis, so off the rail the forces are built directly in ICP axes; on the rail (fixed in
+//    PCPF) they are built in PCPF and rotated to ICP. No singularities.
 //  - Flight path (seed 1 eqs. 31–36): state (r, l, δ, v, A, φ, m) with v the Earth-relative speed,
 //    A its azimuth and φ its elevation over the geocentric horizontal. The eq. 31 centrifugal term
 //    is derived from eq. 28: v̇ = … − r ω² cos δ (cos A sin δ cos φ − cos δ sin φ) (the printed eq.
@@ -94,12 +95,18 @@ class FlightModel {
   FlightMode mode;
   std::vector<UnitRuntime> units;
 
-  /// Thrust and aerodynamic forces with the current mode, at time t (s since launch).
+  /// Thrust and aerodynamic forces with the current mode, at time t (s since launch), position r
+  /// (m) and Earth-relative velocity v_rel (m/s) in PCPF axes; the vectors of the sample are in
+  /// the same axes. NOTE: off the rail the models are axisymmetric about the spin axis, so the
+  /// same call is valid in any planet-centred axes whose z is the spin axis (cartesian_rhs passes
+  /// ICP axes); the rail direction is PCPF's.
   ForceSample forces(double t, const Vec3& r_pcpf, const Vec3& v_rel_pcpf) const;
 
-  /// Cartesian ICP right-hand side (odeint signature).
+  /// Cartesian ICP right-hand side (odeint signature): x = (r_icp in m, v_icp in m/s, m in kg),
+  /// dxdt in m/s, m/s², kg/s, t in s.
   void cartesian_rhs(const State& x, State& dxdt, double t) const;
-  /// Flight-path right-hand side (odeint signature). Throws DomainError where singular.
+  /// Flight-path right-hand side (odeint signature): x = (r in m, l, δ in rad, v in m/s, A, φ in
+  /// rad, m in kg), dxdt per second, t in s. Throws DomainError where singular.
   void flight_path_rhs(const State& x, State& dxdt, double t) const;
 
   /// Relative acceleration (d²r/dt² seen in PCPF, PCPF axes) of a Cartesian state.
@@ -126,8 +133,12 @@ class FlightModel {
   double total_mass_flow(double t) const;
 
  private:
+  /// Unit thrust vector at time t (s), position r (m), Earth-relative velocity v_rel (m/s), in the
+  /// axes of r and v_rel (see forces()). v_rel_unit: v_rel / |v_rel| and v_rel_speed = |v_rel|
+  /// (m/s) where the caller already has them (calm air), else nullptr (v_rel_speed is ignored).
   Vec3 thrust_direction(double t, const Vec3& r_pcpf, const Vec3& v_rel_pcpf,
-                        const LocalVertical& g) const;
+                        const LocalVertical& g, const Vec3* v_rel_unit = nullptr,
+                        double v_rel_speed = 0.0) const;
   /// Relative acceleration from forces + gravitation + Coriolis + centrifugal, unconstrained.
   Vec3 free_relative_acceleration(double t, const Vec3& r, const Vec3& v, double m,
                                   ForceSample* out = nullptr) const;

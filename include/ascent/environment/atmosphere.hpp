@@ -88,9 +88,11 @@ struct ExponentialAtmosphere {
 /// temperature T = T_M (M/M0) with M/M0 interpolated linearly in Table 8 (1.000000 at 80 km down to
 /// 0.999579 at 86 km). Speed of sound sqrt(gamma R* T_M / M0) (eq. 50); viscosity Sutherland in
 /// the kinetic T as eq. 51 is written (Table III's 80-86 km entries use T_M: up to 2.7e-4 higher;
-/// kinetic T keeps mu continuous at 86 km). Accuracy: the defining equations to double rounding;
-/// against the standard's Table I (5 significant digits) within 1e-4 relative at 33 heights
-/// (tested); the layer boundaries are continuous to < 1e-10 relative (tested).
+/// kinetic T keeps mu continuous at 86 km). Accuracy: the defining equations to double rounding
+/// in T and a, to < 1e-14 relative in p and rho (evaluated as p_b exp(k ln(T_M/T_b)): within 6e-15
+/// of the printed pow form at 12 500 heights, tested to 1e-12); against the standard's Table I (5
+/// significant digits) within 1e-4 relative at 33 heights (tested); the layer boundaries are
+/// continuous to < 1e-10 relative (tested).
 ///
 /// 86 km to 1000 km — approach: the standard's own high-altitude model (not its printed table),
 /// computed once at the first construction (about 15 ms, thread-safe, shared by all instances) and

@@ -100,10 +100,13 @@ class Geodesy {
   Geodetic to_geodetic(const Vec3& r_pcpf_m) const;
   /// Height above the reference surface only (what the atmosphere needs).
   double height(const Vec3& r_pcpf_m) const;
-  /// Height and local vertical for the right-hand side: Bowring's (1976) parametric-latitude
-  /// iteration, taken twice, trigonometry-free (≈ 15 ns against ≈ 150 ns for the general reverse).
-  /// Agrees with GeographicLib to < 1e-8 m in height and < 1e-15 in the sines from −10 km to
-  /// 10 000 km (tested). On the polar axis: latitude ±90°, longitude 0.
+  /// Height (m) and local vertical (sines and cosines) at r (PCPF, m) for the right-hand side:
+  /// Bowring's (1976) parametric-latitude iteration, taken twice, trigonometry-free, in a
+  /// homogeneous form with 5 square roots and 3 divisions, 3 square roots and 1 division of them
+  /// on the dependency chain (≈ 18 ns a call, ≈ 45 ns as a chain, against ≈ 150 ns for the
+  /// general reverse). Agrees with GeographicLib to < 1e-8 m in height and < 1e-15 in the sines
+  /// from −10 km to 10 000 km (tested), and with the normalised iteration to rounding. On the
+  /// polar axis: latitude ±90°, longitude 0.
   LocalVertical local_vertical(const Vec3& r_pcpf_m) const;
   /// PCPF → NED at the geodetic position of r (on a flat planet: (north, east, down) axes).
   Mat3 C_ned_pcpf_at(const Vec3& r_pcpf_m) const;
@@ -111,8 +114,22 @@ class Geodesy {
   const Planet& planet() const { return planet_; }
 
  private:
+  /// The Bowring iteration with (β, φ) normalised at every step, for the positions (|r| beyond
+  /// 1e10 a, or within 1e-10 a of the centre) whose homogeneous form could leave the double range.
+  /// r in PCPF (m), p = sqrt(x² + y²) > 0 (m); fills v's latitude and height (m).
+  void local_vertical_normalised(const Vec3& r_pcpf_m, double p_m, LocalVertical& v) const;
+
   Planet planet_;
   GeographicLib::Geocentric geocentric_;
+  // Constants of local_vertical, computed once (the ellipsoid's; unused on a flat planet).
+  double a_ = 0.0, b_ = 0.0;     ///< equatorial and polar radii, m
+  double e2_ = 0.0, ep2_ = 0.0;  ///< first and second eccentricity squared
+  double one_minus_e2_ = 1.0;    ///< 1 − e² = (b/a)²
+  double scale_ = 1.0;           ///< a power of two near 1/a, 1/m (scaling by it is exact)
+  double inv_scale_ = 1.0;       ///< 1 / scale_, m (also a power of two)
+  double a_scaled_ = 1.0, b_scaled_ = 1.0;            ///< a and b times scale_ (dimensionless)
+  double a2_scaled_ = 1.0, b2_scaled_ = 1.0;          ///< their squares
+  double ep2_b_ = 0.0, e2_a_b3_ = 0.0, e2_a4_ = 0.0;  ///< e'² B, e² A B³, e² A⁴ (scaled)
 };
 
 }  // namespace ascent

@@ -43,8 +43,13 @@ class Gravitation {
   /// Acceleration, m/s², in the axes of r. r in metres, |r| > 0 for round planets. Throws
   /// DomainError for non-finite r or r = 0. Hot path: no allocation.
   Vec3 acceleration(const Vec3& r_m) const;
-  /// Seed-1 components at position r (round planets only).
+  /// Seed-1 components (m/s²) at position r (m, round planets only).
   GravitationComponents components(const Vec3& r_m) const;
+  /// The same at radius r (m, > 0) and geocentric latitude δ given by sin δ and cos δ ≥ 0, for a
+  /// caller that already holds them (the flight-path right-hand side): no norm, no hypot. Throws
+  /// DomainError as components() does.
+  GravitationComponents components_at(double radius_m, double sin_latitude,
+                                      double cos_latitude) const;
   /// Potential U (m²/s²), with g = ∇U, zero at infinity (round planets); U = −g z on a flat one.
   double potential(const Vec3& r_m) const;
 

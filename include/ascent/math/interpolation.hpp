@@ -2,11 +2,16 @@
 //
 // Outside [x_front, x_back] the table holds its end values (constant extrapolation, the convention
 // of RocketPy drag curves and RASP thrust curves); callers that must not extrapolate check the
-// range. Lookup is a binary search: O(log n), no allocation, exact at the nodes.
+// range. Lookup: O(1) for tables whose nodes are spread evenly enough (a bucket index over a
+// uniform grid, built once, narrows the search to a node or two), never worse than a binary
+// search; no allocation; exact at the nodes. The interval found is always std::upper_bound's, so
+// every value is bit-identical to the plain binary-search interpolation (tested).
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -30,16 +35,43 @@ class LinearTable {
         throw DomainError(name + ": abscissae must be strictly increasing (row " +
                           std::to_string(i + 1) + ")");
     }
+    if (x_.size() > std::numeric_limits<std::uint32_t>::max())
+      throw DomainError(name + ": too many rows");
+    build_buckets();
   }
 
-  /// y at x (linear between nodes, held constant outside). x must be finite.
+  /// y at x (linear between nodes, held constant outside); x and y in the table's units. x must be
+  /// finite.
   double operator()(double x) const {
     if (x <= x_.front()) return y_.front();
     if (x >= x_.back()) return y_.back();
-    const auto it = std::upper_bound(x_.begin(), x_.end(), x);
-    const std::size_t i = static_cast<std::size_t>(it - x_.begin());
+    const std::size_t i = upper_index(x);
     const double w = (x - x_[i - 1]) / (x_[i] - x_[i - 1]);
     return y_[i - 1] + w * (y_[i] - y_[i - 1]);
+  }
+
+  /// For x_front < x < x_back (x in the table's units): the index i of the first node with x_i > x,
+  /// exactly what std::upper_bound gives (so 1 <= i < size() and x_{i-1} <= x < x_i).
+  std::size_t upper_index(double x) const {
+    // NOTE: the bucket of x is computed in floating point and may be off by one at its edges; the
+    // answer is therefore checked against the nodes themselves, and an unexpected bucket falls
+    // back to the full binary search. NaN-safe: a NaN u selects the last bucket.
+    const double u = (x - x_.front()) * inv_bucket_width_;
+    const std::size_t k = u < bucket_count_ ? static_cast<std::size_t>(u) : last_bucket_;
+    std::size_t i = bucket_[k];
+    const std::size_t end = bucket_[k + 1];
+    // NOTE: an even table leaves 0 to 2 nodes in a bucket: a short linear scan; a crowded bucket
+    // (clustered nodes) gets the binary search, so no table is slower than O(log n).
+    if (end - i > 4) {
+      i = static_cast<std::size_t>(std::upper_bound(x_.begin() + static_cast<std::ptrdiff_t>(i),
+                                                    x_.begin() + static_cast<std::ptrdiff_t>(end),
+                                                    x) -
+                                   x_.begin());
+    } else {
+      while (i < end && x_[i] <= x) ++i;
+    }
+    if (x_[i - 1] <= x && x < x_[i]) return i;
+    return static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), x) - x_.begin());
   }
 
   bool empty() const { return x_.empty(); }
@@ -58,8 +90,40 @@ class LinearTable {
   }
 
  private:
+  // bucket_[k] = std::upper_bound of the bucket edge x_front + k w (w = (x_back − x_front) / K, K
+  // = bucket_.size() − 1 buckets), clamped to [1, size() − 1]: the answer for an x in bucket k lies
+  // in [bucket_[k], bucket_[k + 1]].
+  void build_buckets() {
+    const std::size_t n = x_.size();
+    if (n < 2) return;
+    // NOTE: about two buckets per interval keeps the scan at a node or two for tables as even as
+    // drag and thrust curves, at 8 bytes per node.
+    std::size_t buckets = 2 * (n - 1);
+    const double span = x_.back() - x_.front();
+    double width = span / static_cast<double>(buckets);
+    if (!std::isfinite(span) || !(width > 0.0) || !std::isfinite(1.0 / width)) {
+      buckets = 1;  // a degenerate range: every look-up is the binary search
+      width = span;
+    }
+    inv_bucket_width_ = buckets == 1 ? 0.0 : 1.0 / width;
+    bucket_count_ = static_cast<double>(buckets);
+    last_bucket_ = buckets - 1;
+    bucket_.resize(buckets + 1);
+    for (std::size_t k = 0; k <= buckets; ++k) {
+      const double edge = k == 0 ? x_.front() : x_.front() + static_cast<double>(k) * width;
+      std::size_t i =
+          static_cast<std::size_t>(std::upper_bound(x_.begin(), x_.end(), edge) - x_.begin());
+      if (k == buckets) i = n - 1;
+      bucket_[k] = static_cast<std::uint32_t>(std::clamp<std::size_t>(i, 1, n - 1));
+    }
+  }
+
   std::vector<double> x_;
   std::vector<double> y_;
+  std::vector<std::uint32_t> bucket_;  ///< see build_buckets(); empty for a single node
+  double inv_bucket_width_ = 0.0;      ///< 1 / bucket width, 1 / (unit of x)
+  double bucket_count_ = 0.0;          ///< bucket_.size() − 1, as a double
+  std::size_t last_bucket_ = 0;        ///< bucket_.size() − 2
 };
 
 }  // namespace ascent

@@ -67,6 +67,12 @@ class IntegratedProfile {
   std::vector<double> cumulative_;  ///< integral at each node
 };
 
+/// Thrust (N) and propellant mass flow (kg/s) of one unit at one instant.
+struct ThrustAndMassFlow {
+  double thrust_N = 0.0;
+  double mass_flow_kg_s = 0.0;
+};
+
 class PropulsionUnit {
  public:
   /// Throws DomainError for out-of-range settings (negative masses, zero impulse, Isp ≤ 0, …).
@@ -76,6 +82,9 @@ class PropulsionUnit {
   double thrust(double tau, double ambient_pressure_Pa) const;
   /// Propellant mass flow (> 0 while burning), kg/s.
   double mass_flow(double tau) const;
+  /// thrust(tau, p_a) and mass_flow(tau) together, bit-identical to the two calls, with one table
+  /// look-up instead of two (the right-hand side needs both). τ in s, p_a in Pa.
+  ThrustAndMassFlow thrust_and_mass_flow(double tau, double ambient_pressure_Pa) const;
   /// Propellant consumed from ignition to τ (clamped to [0, burn_time()]).
   double propellant_consumed(double tau) const;
   double burn_time() const { return burn_time_; }
