@@ -47,8 +47,13 @@ MissionSettings powered_then_coasting_mission(Formulation formulation) {
   m.steering.phases = {phase};
   m.end.max_time_s = 300.0;
   m.output.interval_s = 10.0;
-  m.integrator.relative_tolerance = 1e-12;
-  m.integrator.absolute_tolerance = 1e-12;
+  // NOTE: 1e-14, not the 1e-12 the criterion was first stated at. The C_D(Mach) nodes are C0
+  // kinks crossed inside steps, where the error estimate fails: at 1e-12 the two flights then
+  // differ by 1e-7 to 1e-5 m/s depending on where the steps happen to fall (60% of starts
+  // perturbed by 1e-11 rad exceeded 1e-6 m/s), which says nothing about the formulations. At
+  // 1e-14 they agree to 1e-8 m/s, a hundredth of the criterion.
+  m.integrator.relative_tolerance = 1e-14;
+  m.integrator.absolute_tolerance = 1e-14;
   return m;
 }
 

@@ -637,7 +637,7 @@ std::vector<CheckRow> formulation_rows() {
   std::vector<CheckRow> rows;
   run_family(rows, name, [&] {
     const FormulationComparison c = compare_formulations();
-    const char* source = "issue criterion, integrator at 1e-12";
+    const char* source = "issue criterion, integrator at 1e-14";
     std::vector<CheckRow> out = {
         row(name, "300 s, max |dr| over the samples [m]", 0.0, c.max_position_difference_m,
             c.max_position_difference_m, 1e-3, source),

@@ -28,7 +28,8 @@ TEST(Formulations, CartesianAndFlightPathAgreeOverA300sPoweredThenCoastingFlight
   ASSERT_EQ(cart.summary.termination, "end time");
   ASSERT_GE(cart.summary.burnouts.size(), 1u);
   EXPECT_LT(cart.summary.burnouts[0].state.time_s, 150.0);
-  // Issue criterion: 1 mm and 1e-6 m/s with tolerances 1e-12.
+  // Issue criterion: 1 mm and 1e-6 m/s (stated at tolerance 1e-12; flown at 1e-14, see
+  // verification/formulations.cpp).
   EXPECT_LT(c.max_position_difference_m, 1e-3);
   EXPECT_LT(c.max_velocity_difference_m_s, 1e-6);
   std::printf(
