@@ -21,6 +21,7 @@ void study(const std::string& dir, const Case& c) {
   base.output.interval_s = 0.0;
   MissionSettings ref_settings = base;
   ref_settings.integrator.stepper = StepperKind::dopri5;
+  ref_settings.integrator.parachute_stepper = StepperKind::dopri5;
   ref_settings.integrator.relative_tolerance = ref_settings.integrator.absolute_tolerance = 1e-13;
   const FlightResult ref = simulate(ref_settings);
   std::printf("\n%s (reference: dopri5 at 1e-13, %ld evaluations)\n", c.file,
@@ -33,13 +34,24 @@ void study(const std::string& dir, const Case& c) {
     std::printf(
         "| stepper | tolerance | evaluations | apogee height error [m] | apogee time error [s] | "
         "impact point error [m] |\n|---|---|---|---|---|---|\n");
-  for (StepperKind k : {StepperKind::dopri5, StepperKind::rkf78}) {
+  struct Scheme {
+    const char* name;
+    StepperKind stepper, parachute_stepper;
+  };
+  const Scheme schemes[] = {
+      {"dopri5, ros34pw2 under parachutes", StepperKind::dopri5, StepperKind::ros34pw2},
+      {"dopri5", StepperKind::dopri5, StepperKind::dopri5},
+      {"rkf78", StepperKind::rkf78, StepperKind::rkf78},
+  };
+  for (const Scheme& scheme : schemes) {
+    if (c.orbital && scheme.parachute_stepper != scheme.stepper) continue;  // no parachutes
     for (double tol : {1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11}) {
       MissionSettings m = base;
-      m.integrator.stepper = k;
+      m.integrator.stepper = scheme.stepper;
+      m.integrator.parachute_stepper = scheme.parachute_stepper;
       m.integrator.relative_tolerance = m.integrator.absolute_tolerance = tol;
       const FlightResult r = simulate(m);
-      const char* name = k == StepperKind::dopri5 ? "dopri5" : "rkf78";
+      const char* name = scheme.name;
       if (c.orbital) {
         std::printf("| %s | %.0e | %ld | %.3e | %.3e |\n", name, tol, r.statistics.rhs_evaluations,
                     r.summary.orbit->semi_major_axis_m - ref.summary.orbit->semi_major_axis_m,

@@ -196,6 +196,7 @@ class DataCache {
 
   std::map<std::string, RaspMotor> rasp;
   std::map<std::string, NumericTable> csv;
+  std::map<std::string, std::vector<std::vector<double>>> columns;  ///< SI columns of a csv
   std::map<std::string, TabulatedAtmosphere> atmospheres;
 
  private:
@@ -636,8 +637,19 @@ std::optional<Columns> read_rows(Table& t, std::string_view key, std::string_vie
                                  const std::vector<Column>& columns, HeaderMode header,
                                  bool constant_ok) {
   t.exclusive(key, file_key);
-  if (const std::optional<fs::path> file = t.data_file(file_key))
-    return columns_of(read_checked_csv(t.source(), *file, columns, header), columns);
+  if (const std::optional<fs::path> file = t.data_file(file_key)) {
+    auto read = [&] {
+      return columns_of(read_checked_csv(t.source(), *file, columns, header), columns);
+    };
+    DataCache* cache = t.source().cache();
+    if (cache == nullptr) return read();
+    // NOTE: the columns in SI, not the file's table, are what a Monte Carlo sample needs again:
+    // copying two vectors instead of the table with its per-row positions.
+    std::string cache_key = file->string() + (header == HeaderMode::required ? "|r" : "|o");
+    for (const Column& c : columns)
+      cache_key += "|" + c.name + "|" + c.range.text() + "|" + format_number(c.scale);
+    return cache->get(cache->columns, cache_key, read);
+  }
   const toml::node* n = t.get(key);
   if (n == nullptr) return std::nullopt;
   if (constant_ok && (n->is_integer() || n->is_floating_point())) {
@@ -1203,10 +1215,10 @@ void read_steering(Table& root, MissionSettings& m) {
 }
 
 void read_integration(Table& root, MissionSettings& m) {
-  std::optional<Table> t =
-      root.table("integration", {"formulation", "stepper", "relative_tolerance",
-                                 "absolute_tolerance", "initial_step_s", "max_step_s",
-                                 "fixed_step_s", "event_subdivisions", "event_time_tolerance_s"});
+  std::optional<Table> t = root.table(
+      "integration", {"formulation", "stepper", "parachute_stepper", "relative_tolerance",
+                      "absolute_tolerance", "initial_step_s", "max_step_s", "fixed_step_s",
+                      "event_subdivisions", "event_max_check_s", "event_time_tolerance_s"});
   if (!t) return;
   IntegratorSettings& s = m.integrator;
   m.formulation = t->choice<Formulation>("formulation",
@@ -1218,18 +1230,20 @@ void read_integration(Table& root, MissionSettings& m) {
     t->fail_at(
         "formulation",
         "formulation = \"flight_path\" needs a round planet: use \"cartesian\" on a flat one");
-  s.stepper = t->choice<StepperKind>("stepper",
-                                     {{"dopri5", StepperKind::dopri5},
-                                      {"rkf78", StepperKind::rkf78},
-                                      {"rk4", StepperKind::rk4}},
-                                     "dopri5")
-                  .first;
+  const std::initializer_list<std::pair<const char*, StepperKind>> steppers = {
+      {"dopri5", StepperKind::dopri5},
+      {"rkf78", StepperKind::rkf78},
+      {"rk4", StepperKind::rk4},
+      {"ros34pw2", StepperKind::ros34pw2}};
+  s.stepper = t->choice<StepperKind>("stepper", steppers, "dopri5").first;
+  s.parachute_stepper = t->choice<StepperKind>("parachute_stepper", steppers, "ros34pw2").first;
   s.relative_tolerance = t->number_or("relative_tolerance", s.relative_tolerance, kPositive);
   s.absolute_tolerance = t->number_or("absolute_tolerance", s.absolute_tolerance, kPositive);
   s.initial_step_s = t->number_or("initial_step_s", s.initial_step_s, kPositive);
   s.max_step_s = t->number_or("max_step_s", s.max_step_s, kPositive);
   s.fixed_step_s = t->number_or("fixed_step_s", s.fixed_step_s, kPositive);
   s.event_subdivisions = t->integer_or("event_subdivisions", s.event_subdivisions, 1, 1000);
+  s.event_max_check_s = t->number_or("event_max_check_s", s.event_max_check_s, kPositive);
   s.event_time_tolerance_s =
       t->number_or("event_time_tolerance_s", s.event_time_tolerance_s, kPositive);
   t->finish("");
@@ -1598,13 +1612,29 @@ const std::vector<std::optional<double>>& MissionDocument::nominal_values() cons
   return impl_->nominal_values;
 }
 
+struct MissionDocument::Workspace::Impl {
+  toml::table document;
+};
+
+MissionDocument::Workspace::Workspace(const MissionDocument& doc)
+    : impl_(std::make_unique<Impl>(Impl{doc.impl_->document})) {}
+MissionDocument::Workspace::~Workspace() = default;
+
 MissionSettings MissionDocument::read(const std::vector<double>& values) const {
+  Workspace workspace(*this);
+  return read(values, workspace);
+}
+
+MissionSettings MissionDocument::read(const std::vector<double>& values,
+                                      Workspace& workspace) const {
   const Impl& d = *impl_;
   if (values.size() != d.paths.size())
     throw std::invalid_argument("MissionDocument::read: expected " +
                                 std::to_string(d.paths.size()) + " values, got " +
                                 std::to_string(values.size()));
-  toml::table document = d.document;
+  // NOTE: every path is written for every sample, so the workspace holds exactly the document
+  // with this sample's values, whatever samples it served before.
+  toml::table& document = workspace.impl_->document;
   for (std::size_t i = 0; i < values.size(); ++i) set_number(document, d.paths[i], values[i]);
   return read_document(Source(d.file, &d.cache), document, nullptr);
 }

@@ -2,6 +2,7 @@
 
 #include <GeographicLib/Geodesic.hpp>
 #include <algorithm>
+#include <cmath>
 
 #include "ascent/dynamics/flight_model.hpp"
 #include "ascent/integration/integrator.hpp"
@@ -120,6 +121,7 @@ class FlightRunner {
                   mission.planet.is_flat() ? 0.0 : mission.planet.flattening) {
     const IntegratorSettings& s = mission.integrator;
     if (s.event_subdivisions < 1) throw DomainError("event subdivisions must be >= 1");
+    if (!(s.event_max_check_s > 0.0)) throw DomainError("event max check must be > 0 s");
     if (!(s.event_time_tolerance_s > 0.0)) throw DomainError("event tolerance must be > 0 s");
     if (!(mission.end.max_time_s > 0.0)) throw DomainError("end time must be > 0 s");
     time_events_.reserve(64 + 4 * model_.units.size());
@@ -184,6 +186,14 @@ class FlightRunner {
         schedule(mission_.vehicle.parachutes[i].value, Timed::parachute_trigger,
                  static_cast<int>(i));
     schedule(mission_.end.max_time_s, Timed::end, 0);
+    // NOTE: the steering tables are piecewise linear in time: their nodes are kinks in the thrust
+    // direction, landed on like a thrust curve's (a step across one loses the method's order).
+    for (const SteeringPhase& phase : mission_.steering.phases)
+      for (const LinearTable* table :
+           {&phase.epsilon_rad, &phase.mu_rad, &phase.elevation_rad, &phase.azimuth_rad})
+        for (const double node : table->x())
+          if (node > 0.0 && node < mission_.end.max_time_s)
+            schedule(node, Timed::node, kSteeringNode);
 
     record(EventKind::start, "", t, x);
     emit_outputs_until(
@@ -249,7 +259,10 @@ class FlightRunner {
   }
 
   void apply_time_event(const TimeEvent& e, double t, State& x) {
-    if (e.kind != Timed::node) only_kinks_since_last_segment_ = false;
+    // NOTE: a node is a kink in the thrust, and a parachute trigger only schedules its opening:
+    // neither is a jump in the forces, after which the step would start again from the first one.
+    if (e.kind != Timed::node && e.kind != Timed::parachute_trigger)
+      only_kinks_since_last_segment_ = false;
     FlightMode& mode = model_.mode;
     switch (e.kind) {
       case Timed::ignition: {
@@ -300,6 +313,8 @@ class FlightRunner {
       case Timed::parachute_deploy: {
         const auto& p = mission_.vehicle.parachutes[static_cast<std::size_t>(e.index)];
         mode.parachute_cd_area_m2 += p.cd_area_m2;
+        settled_under_parachute_ = false;
+        steps_since_stiff_test_ = 0;
         record(EventKind::parachute_deployed, p.name, t, x);
         break;
       }
@@ -518,8 +533,10 @@ class FlightRunner {
     auto to_cart = [&](double tt, const State& xi) {
       return flight_path ? model_.flight_path_to_cartesian(tt, xi) : xi;
     };
+    const StepperKind kind = settled_under_parachute_ ? mission_.integrator.parachute_stepper
+                                                      : mission_.integrator.stepper;
     integ.initialize(sys, flight_path ? model_.cartesian_to_flight_path(t, x) : x, t,
-                     only_kinks_since_last_segment_);
+                     only_kinks_since_last_segment_, kind);
     only_kinks_since_last_segment_ = true;
     for (StateEvent& e : events_)
       if (e.armed) {
@@ -527,7 +544,6 @@ class FlightRunner {
         if (s != 0) e.sign = s;
       }
     const double t_stop = next_time_event();
-    const int n_sub = mission_.integrator.event_subdivisions;
     State xi, xa;
     for (;;) {
       const long steps_before = integ.steps(), rejected_before = integ.rejected_steps();
@@ -540,6 +556,9 @@ class FlightRunner {
                           " steps at t = " + std::to_string(integ.current_time()) +
                           " s: a near-singular state or a tolerance too tight");
       const double t0 = integ.previous_time(), t1 = integ.current_time();
+      const int n_sub = std::max(
+          mission_.integrator.event_subdivisions,
+          static_cast<int>(std::ceil((t1 - t0) / mission_.integrator.event_max_check_s - 1e-9)));
       double a = t0;
       for (int k = 1; k <= n_sub; ++k) {
         const double b = k == n_sub ? t1 : t0 + (t1 - t0) * k / n_sub;
@@ -578,7 +597,7 @@ class FlightRunner {
           StateEvent& fired = events_[static_cast<std::size_t>(first)];
           fired.sign = -fired.sign;
           if (handle_state_event(fired, t_first, xe)) {
-            only_kinks_since_last_segment_ = false;
+            if (!only_schedules(fired.kind)) only_kinks_since_last_segment_ = false;
             t = t_first;
             x = xe;
             x = current_after_action_;
@@ -605,7 +624,35 @@ class FlightRunner {
         x = to_cart(t1, integ.current_state());
         return;
       }
+      if (switch_to_stiff_stepper(integ, t1, to_cart(t1, integ.current_state()))) {
+        // NOTE: a change of stepper, not of the forces: the step carries over.
+        t = t1;
+        x = to_cart(t1, integ.current_state());
+        return;
+      }
     }
+  }
+
+  // Under a parachute the flight goes on with the parachute stepper (ROS34PW2) once that steps
+  // kStiffStepFactor times further than the explicit one, tested every kStiffTestInterval steps
+  // while the explicit step nears its stability limit.
+  // NOTE: a vehicle near its terminal speed V_t relaxes at λ = 2D/(mV) ≈ 2g/V_t, which caps an
+  // explicit method's step near 3.3/λ whatever the tolerance (0.6 s under Calisto's main
+  // parachute), not an L-stable one's. The opening transient, smooth but fast, is better followed
+  // by the 5th-order explicit method: the 3rd-order ROS34PW2 would need many small steps there.
+  template <class Integ>
+  bool switch_to_stiff_stepper(Integ& integ, double t, const State& x) {
+    if (settled_under_parachute_ || model_.mode.parachute_cd_area_m2 <= 0.0 ||
+        mission_.integrator.parachute_stepper == mission_.integrator.stepper ||
+        ++steps_since_stiff_test_ < kStiffTestInterval)
+      return false;
+    const PointData& p = point(t, x);
+    if (!(p.f.airspeed_m_s > 0.0)) return false;
+    const double relaxation_rate = 2.0 * p.f.drag_N / (x[6] * p.f.airspeed_m_s);
+    if ((t - integ.previous_time()) * relaxation_rate < kStabilityLimitedStep) return false;
+    steps_since_stiff_test_ = 0;
+    settled_under_parachute_ = integ.stiff_step_accepted(kStiffStepFactor);
+    return settled_under_parachute_;
   }
 
   template <class Integ, class ToCart>
@@ -641,6 +688,11 @@ class FlightRunner {
   }
 
   /// Returns true when the integration must restart at the event (mode or schedule changed).
+  // Events whose action schedules others but leaves the forces as they were.
+  static bool only_schedules(Switch kind) {
+    return kind == Switch::apogee || kind == Switch::parachute_height;
+  }
+
   bool handle_state_event(const StateEvent& e, double t, const State& x) {
     current_after_action_ = x;
     switch (e.kind) {
@@ -654,9 +706,16 @@ class FlightRunner {
       case Switch::mach_one:
         record(EventKind::mach_one, "", t, x);
         return false;
-      case Switch::max_q:
-        record(EventKind::max_dynamic_pressure, "", t, x);
+      case Switch::max_q: {
+        // NOTE: only a maximum above every earlier one: under a parachute q sits at m g/(C_D S)
+        // with q̇ ≈ 0, and integration noise would make each sign change of q̇ a "maximum".
+        const double q = point(t, x).f.dynamic_pressure_Pa;
+        if (q > largest_recorded_q_Pa_) {
+          largest_recorded_q_Pa_ = q;
+          record(EventKind::max_dynamic_pressure, "", t, x);
+        }
         return false;
+      }
       case Switch::apogee: {
         record(EventKind::apogee, "", t, x);
         // NOTE: apogee stays armed (an orbit has one per revolution); parachutes use the first.
@@ -895,6 +954,14 @@ class FlightRunner {
   bool done_ = false;
   /// True while every restart reason since the last segment began is a kink (a thrust-curve node).
   bool only_kinks_since_last_segment_ = false;
+  static constexpr int kSteeringNode = -1;  ///< the index of a steering table's node event
+  bool settled_under_parachute_ = false;
+  double largest_recorded_q_Pa_ = 0.0;
+  int steps_since_stiff_test_ = 0;
+  static constexpr int kStiffTestInterval = 4;
+  static constexpr double kStiffStepFactor = 3.0;
+  /// h λ above which the explicit step is taken to be near its stability limit (DOPRI5: 3.3).
+  static constexpr double kStabilityLimitedStep = 1.0;
   bool lifted_off_checked_ = false;
 };
 

@@ -302,12 +302,14 @@ TEST_F(MissionFile, DefaultsOfAMinimalMission) {
   expect_constant(m.steering.phases[0].mu_rad, 0.0, "mu");
   EXPECT_EQ(m.formulation, Formulation::cartesian);
   EXPECT_EQ(m.integrator.stepper, d.integrator.stepper);
+  EXPECT_EQ(m.integrator.parachute_stepper, d.integrator.parachute_stepper);
   EXPECT_EQ(m.integrator.relative_tolerance, d.integrator.relative_tolerance);
   EXPECT_EQ(m.integrator.absolute_tolerance, d.integrator.absolute_tolerance);
   EXPECT_EQ(m.integrator.initial_step_s, d.integrator.initial_step_s);
   EXPECT_EQ(m.integrator.max_step_s, d.integrator.max_step_s);
   EXPECT_EQ(m.integrator.fixed_step_s, d.integrator.fixed_step_s);
   EXPECT_EQ(m.integrator.event_subdivisions, d.integrator.event_subdivisions);
+  EXPECT_EQ(m.integrator.event_max_check_s, d.integrator.event_max_check_s);
   EXPECT_EQ(m.integrator.event_time_tolerance_s, d.integrator.event_time_tolerance_s);
   EXPECT_EQ(m.end.max_time_s, d.end.max_time_s);
   EXPECT_EQ(m.end.stop_at_impact, true);
@@ -669,12 +671,14 @@ time_s = 12.0
 [integration]
 formulation = "flight_path"
 stepper = "rkf78"
+parachute_stepper = "dopri5"
 relative_tolerance = 1e-11
 absolute_tolerance = 1e-8
 initial_step_s = 0.01
 max_step_s = 5.0
 fixed_step_s = 0.02
 event_subdivisions = 4
+event_max_check_s = 0.5
 event_time_tolerance_s = 1e-9
 
 [end]
@@ -695,12 +699,14 @@ record_trajectory = false
   EXPECT_EQ(m.vehicle.parachutes[0].lag_s, 0.0);
   EXPECT_EQ(m.formulation, Formulation::flight_path);
   EXPECT_EQ(m.integrator.stepper, StepperKind::rkf78);
+  EXPECT_EQ(m.integrator.parachute_stepper, StepperKind::dopri5);
   EXPECT_EQ(m.integrator.relative_tolerance, 1e-11);
   EXPECT_EQ(m.integrator.absolute_tolerance, 1e-8);
   EXPECT_EQ(m.integrator.initial_step_s, 0.01);
   EXPECT_EQ(m.integrator.max_step_s, 5.0);
   EXPECT_EQ(m.integrator.fixed_step_s, 0.02);
   EXPECT_EQ(m.integrator.event_subdivisions, 4);
+  EXPECT_EQ(m.integrator.event_max_check_s, 0.5);
   EXPECT_EQ(m.integrator.event_time_tolerance_s, 1e-9);
   EXPECT_EQ(m.end.max_time_s, 900.0);
   EXPECT_FALSE(m.end.stop_at_impact);
@@ -737,7 +743,7 @@ TEST_F(MissionFile, ErrorsInInlineTablesAndSuggestions) {
   EXPECT_EQ(error_of(kFreeStart + kBall + "[integration]\nstepper = \"RK4\"\n"),
             at(13, 11) +
                 "unknown value \"RK4\" for 'stepper' (expected one of: \"dopri5\", "
-                "\"rkf78\", \"rk4\"; did you mean \"rk4\"?)");
+                "\"rkf78\", \"rk4\", \"ros34pw2\"; did you mean \"rk4\"?)");
   EXPECT_EQ(error_of("launch = { latitude_deg = 0.0 }\n" + kBall),
             at(1, 10) + "missing required key 'longitude_deg' in [launch]");
 }
@@ -820,7 +826,7 @@ const ErrorCase kErrorCases[] = {
      "\"us76\", \"vacuum\", \"exponential\", \"table\"; did you mean \"us76\"?)"},
     {"unknown_stepper.toml",
      "@/unknown_stepper.toml:14:11: error: unknown value \"rk45\" for 'stepper' (expected one of: "
-     "\"dopri5\", \"rkf78\", \"rk4\"; did you mean \"rk4\"?)"},
+     "\"dopri5\", \"rkf78\", \"rk4\", \"ros34pw2\"; did you mean \"rk4\"?)"},
     {"unknown_parachute_trigger.toml",
      "@/unknown_parachute_trigger.toml:16:10: error: unknown value \"altitude\" for 'deploy' "
      "(expected one of: \"apogee\", \"height\", \"time\")"},

@@ -20,3 +20,23 @@ TEST(CalistoFlight, FliesToApogeeAndLands) {
   ASSERT_TRUE(r.summary.apogee.has_value());
   ASSERT_TRUE(r.summary.impact.has_value());
 }
+
+// Under a parachute the flight switches to ROS34PW2 once the descent has settled (the settled
+// descent is stiff: DOPRI5's step is held near 3.3 V_t/(2g) by stability). Against an all-DOPRI5
+// flight at 1e-11, the default flight lands within 5 cm (the accuracy-for-cost criterion is 1 m;
+// measured 1.3 mm) for far fewer evaluations, and its ascent is the same flight bit for bit.
+TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
+  const MissionSettings m = test_missions::calisto();
+  MissionSettings explicit_only = m;
+  explicit_only.integrator.parachute_stepper = explicit_only.integrator.stepper;
+  MissionSettings reference = explicit_only;
+  reference.integrator.relative_tolerance = reference.integrator.absolute_tolerance = 1e-11;
+  const FlightResult r = simulate(m), e = simulate(explicit_only), ref = simulate(reference);
+  ASSERT_TRUE(r.summary.impact && e.summary.impact && ref.summary.impact);
+  EXPECT_EQ(r.summary.apogee->time_s, e.summary.apogee->time_s);
+  EXPECT_EQ(r.summary.apogee->height_m, e.summary.apogee->height_m);
+  EXPECT_LT((r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm(), 0.05);
+  EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 1e-2);
+  EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-4);
+  EXPECT_LT(r.statistics.rhs_evaluations, 0.7 * e.statistics.rhs_evaluations);
+}

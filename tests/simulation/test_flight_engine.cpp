@@ -259,13 +259,15 @@ TEST(FlightEngine, StepperAgreementOnATypicalFlight) {
 // Dormand–Prince integrates exactly, so a first step of 20 s is accepted whole. The fairing height
 // (400 m, apex 509.9 m) is crossed upwards and back down inside that step, whose ends (0 m and
 // 38.8 m) both lie below it; the step's sub-samples still catch the crossing, located exactly.
+// The sub-samples come from either setting: a count per step, or a longest time between samples.
 TEST(FlightEngine, ShortEventInsideOneStepIsFound) {
-  auto fly = [](int subdivisions) {
+  auto fly = [](int subdivisions, double max_check_s) {
     MissionSettings m = vacuum_mission(flat_earth(), GravitationKind::uniform);
     m.integrator.relative_tolerance = m.integrator.absolute_tolerance = 1e-8;
     m.integrator.max_step_s = 100.0;
     m.integrator.initial_step_s = 20.0;
     m.integrator.event_subdivisions = subdivisions;
+    m.integrator.event_max_check_s = max_check_s;
     FreeStart f;
     f.v_rel_ned_m_s = Vec3(0, 0, -100.0);
     m.free_start = f;
@@ -274,12 +276,14 @@ TEST(FlightEngine, ShortEventInsideOneStepIsFound) {
     m.vehicle.fairing = {1.0, FairingTrigger::height, 400.0};
     return simulate(m);
   };
-  const FlightResult r = fly(2);
-  const EventRecord* fairing = find_event(r, EventKind::fairing_jettison);
-  ASSERT_NE(fairing, nullptr);
   const double g = kStandardGravity, v0 = 100.0;
-  EXPECT_NEAR(fairing->state.time_s, (v0 - std::sqrt(v0 * v0 - 2 * g * 400.0)) / g, 1e-9);
-  EXPECT_LT(r.statistics.steps, 6);  // a handful of steps for the whole 20.4 s flight
+  const double t_expected = (v0 - std::sqrt(v0 * v0 - 2 * g * 400.0)) / g;
+  for (const FlightResult& r : {fly(2, 1e9), fly(1, IntegratorSettings{}.event_max_check_s)}) {
+    const EventRecord* fairing = find_event(r, EventKind::fairing_jettison);
+    ASSERT_NE(fairing, nullptr);
+    EXPECT_NEAR(fairing->state.time_s, t_expected, 1e-9);
+    EXPECT_LT(r.statistics.steps, 6);  // a handful of steps for the whole 20.4 s flight
+  }
   // NOTE: with the ends of each step alone (one sub-interval) the same flight misses it.
-  EXPECT_EQ(find_event(fly(1), EventKind::fairing_jettison), nullptr);
+  EXPECT_EQ(find_event(fly(1, 1e9), EventKind::fairing_jettison), nullptr);
 }

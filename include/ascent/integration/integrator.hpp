@@ -7,6 +7,7 @@
 //  - rkf78: Fehlberg (1968) 7(8), controlled; the state inside a step is computed by re-taking the
 //    7th-order step from its start to the requested time, so it keeps the method's full order.
 //  - rk4: classical Runge–Kutta, fixed step; inside a step likewise by re-stepping.
+//  - ros34pw2: the Rosenbrock-W method of rosenbrock_w.hpp (stiff phases), Hermite dense output.
 //
 // State is a fixed-size std::array: stepping allocates nothing.
 #pragma once
@@ -15,6 +16,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "ascent/dynamics/flight_model.hpp"
+#include "ascent/integration/rosenbrock_w.hpp"
 
 namespace ascent {
 
@@ -33,24 +35,34 @@ class Integrator {
         dense_(boost::numeric::odeint::make_dense_output(s.absolute_tolerance, s.relative_tolerance,
                                                          s.max_step_s, Dopri5())),
         controlled78_(typename Controlled78::error_checker_type(s.absolute_tolerance,
-                                                                s.relative_tolerance, 1.0, 1.0)) {
+                                                                s.relative_tolerance, 1.0, 1.0)),
+        rosenbrock_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
+        kind_(s.stepper) {
     if (!(s.relative_tolerance > 0.0 && s.absolute_tolerance >= 0.0))
       throw DomainError("integrator tolerances must be > 0");
-    if (!(s.initial_step_s > 0.0 && s.max_step_s > 0.0 && s.fixed_step_s > 0.0))
-      throw DomainError("integrator step sizes must be > 0 s");
+    if (!(s.initial_step_s >= 0.0 && s.max_step_s > 0.0 && s.fixed_step_s > 0.0))
+      throw DomainError("integrator step sizes must be > 0 s (initial step: >= 0 s)");
   }
 
   /// Starts (or restarts) at (t, x). keep_step: continue with the step the controller last
   /// proposed (a restart at a kink, such as a thrust-curve node); otherwise start again from the
   /// initial step (a jump in the forces: ignition, burnout, a parachute opening).
+  /// kind: the stepper for this segment (the settings' stepper by default).
   void initialize(System system, const State& x, double t, bool keep_step = false) {
+    initialize(system, x, t, keep_step, settings_.stepper);
+  }
+  void initialize(System system, const State& x, double t, bool keep_step, StepperKind kind) {
+    kind_ = kind;
     system_ = system;
     t_prev_ = t_ = t;
     x_prev_ = x_ = x;
     // NOTE: after a jump, a large carried-over step would send the trial stages to absurd states
     // (far outside the flight) before the controller rejects it.
-    dt_ = std::min(keep_step && dt_ > 0.0 ? dt_ : settings_.initial_step_s, settings_.max_step_s);
-    if (settings_.stepper == StepperKind::dopri5) dense_.initialize(x, t, dt_);
+    if (!(keep_step && dt_ > 0.0))
+      dt_ = settings_.initial_step_s > 0.0 ? settings_.initial_step_s : starting_step(x, t);
+    dt_ = std::min(dt_, settings_.max_step_s);
+    if (kind_ == StepperKind::dopri5) dense_.initialize(x, t, dt_);
+    if (kind_ == StepperKind::ros34pw2) rosenbrock_.initialize(system_, x, t, dt_);
   }
 
   /// One step, ending at most at t_limit (> current time). Afterwards the interval
@@ -60,7 +72,15 @@ class Integrator {
     t_prev_ = t_;
     x_prev_ = x_;
     const double remaining = t_limit - t_;
-    switch (settings_.stepper) {
+    switch (kind_) {
+      case StepperKind::ros34pw2: {
+        rejected_ += rosenbrock_.do_step(system_, t_limit);
+        t_ = rosenbrock_.current_time();
+        x_ = rosenbrock_.current_state();
+        dt_ = rosenbrock_.current_time_step();
+        ++steps_;
+        break;
+      }
       case StepperKind::dopri5: {
         if (dense_.current_time_step() > remaining)
           dense_.initialize(dense_.current_state(), dense_.current_time(), remaining);
@@ -113,9 +133,12 @@ class Integrator {
       out = x_prev_;
       return;
     }
-    switch (settings_.stepper) {
+    switch (kind_) {
       case StepperKind::dopri5:
         dense_.calc_state(t, out);
+        return;
+      case StepperKind::ros34pw2:
+        rosenbrock_.calc_state(t, out);
         return;
       case StepperKind::rkf78:
         rkf78_.do_step(system_, x_prev_, t_prev_, out, t - t_prev_);
@@ -124,6 +147,46 @@ class Integrator {
         rk4_.do_step(system_, x_prev_, t_prev_, out, t - t_prev_);
         return;
     }
+  }
+
+  /// Whether ROS34PW2 would accept a step of `factor` × the current step from the current state
+  /// (the LSODA idea: switch to the stiff method where it steps further).
+  bool stiff_step_accepted(double factor) {
+    const double h = factor * std::max(dt_, t_ - t_prev_);
+    return rosenbrock_.trial(system_, x_, t_, h) <= 1.0;
+  }
+
+  /// A first step from (t, x) whose local error is about a hundredth of the tolerance: Hairer,
+  /// Nørsett & Wanner, Solving ODEs I (2nd ed., 1993), §II.4, "Starting step size". Costs two
+  /// evaluations. NOTE: after a jump in the forces (a parachute opening: 14 g) it gives 10 ms
+  /// where a fixed first step would either waste steps growing from 1 ms or overshoot.
+  double starting_step(const State& x0, double t0) {
+    const int order = kind_ == StepperKind::ros34pw2 ? 3 : (kind_ == StepperKind::rkf78 ? 7 : 5);
+    State f0, x1, f1;
+    system_(x0, f0, t0);
+    double d0 = 0.0, d1 = 0.0;
+    for (std::size_t i = 0; i < x0.size(); ++i) {
+      const double sc =
+          settings_.absolute_tolerance + settings_.relative_tolerance * std::abs(x0[i]);
+      d0 += (x0[i] / sc) * (x0[i] / sc);
+      d1 += (f0[i] / sc) * (f0[i] / sc);
+    }
+    d0 = std::sqrt(d0 / 7.0);
+    d1 = std::sqrt(d1 / 7.0);
+    const double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    for (std::size_t i = 0; i < x0.size(); ++i) x1[i] = x0[i] + h0 * f0[i];
+    system_(x1, f1, t0 + h0);
+    double d2 = 0.0;
+    for (std::size_t i = 0; i < x0.size(); ++i) {
+      const double sc =
+          settings_.absolute_tolerance + settings_.relative_tolerance * std::abs(x0[i]);
+      d2 += ((f1[i] - f0[i]) / sc) * ((f1[i] - f0[i]) / sc);
+    }
+    d2 = std::sqrt(d2 / 7.0) / h0;
+    const double dmax = std::max(d1, d2);
+    const double h1 =
+        dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dmax, 1.0 / (order + 1));
+    return std::min(100.0 * h0, h1);
   }
 
   double previous_time() const { return t_prev_; }
@@ -144,6 +207,8 @@ class Integrator {
   Rkf78 rkf78_;
   Controlled78 controlled78_;
   boost::numeric::odeint::runge_kutta4<State> rk4_;
+  RosenbrockW34<7> rosenbrock_;
+  StepperKind kind_;
   double t_prev_ = 0.0, t_ = 0.0, dt_ = 0.0;
   State x_prev_{}, x_{};
   long steps_ = 0, rejected_ = 0;

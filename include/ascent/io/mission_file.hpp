@@ -62,6 +62,23 @@ class MissionDocument {
   /// location is then 0:0; the message names the key).
   MissionSettings read(const std::vector<double>& values) const;
 
+  /// A working copy of the document for read(values, workspace): one per thread, so that each
+  /// sample does not copy the whole document.
+  class Workspace {
+   public:
+    explicit Workspace(const MissionDocument& document);
+    ~Workspace();
+    Workspace(const Workspace&) = delete;
+    Workspace& operator=(const Workspace&) = delete;
+
+   private:
+    friend class MissionDocument;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+  };
+  /// read(values), written into the workspace's copy of the document.
+  MissionSettings read(const std::vector<double>& values, Workspace& workspace) const;
+
  private:
   struct Impl;
   std::shared_ptr<Impl> impl_;

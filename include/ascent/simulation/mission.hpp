@@ -43,24 +43,40 @@ enum class Formulation {
 };
 
 enum class StepperKind {
-  dopri5,  ///< Dormand–Prince 5(4), native dense output (default)
-  rkf78,   ///< Runge–Kutta–Fehlberg 7(8), dense output by re-stepping from the step start
-  rk4,     ///< classical fixed-step Runge–Kutta 4, for comparison with simple tools
+  dopri5,    ///< Dormand–Prince 5(4), native dense output (default)
+  rkf78,     ///< Runge–Kutta–Fehlberg 7(8), dense output by re-stepping from the step start
+  rk4,       ///< classical fixed-step Runge–Kutta 4, for comparison with simple tools
+  ros34pw2,  ///< Rosenbrock-W 3(2) of Rang & Angermann, L-stable, for stiff phases
 };
 
 struct IntegratorSettings {
   StepperKind stepper = StepperKind::dopri5;
-  /// NOTE: 1e-8 keeps Calisto's apogee within 1 cm and its impact point within 1 m of a 1e-13
-  /// reference (measured: 0.16 mm and 0.08 mm) and the launcher's semi-major axis within 10 m
-  /// (0.08 m); 1e-7 meets them too, with less margin on longer flights (docs/performance.md).
-  double relative_tolerance = 1e-8;
-  double absolute_tolerance = 1e-8;  ///< on metres, m/s and kg alike
-  double initial_step_s = 1e-3;
+  /// The stepper while a parachute is open. NOTE: at terminal speed V_t the vehicle relaxes at
+  /// the rate 2g/V_t (4 /s under Calisto's main parachute), which caps an explicit method's step
+  /// near 3.3/λ whatever the tolerance; the L-stable ROS34PW2 steps by accuracy alone
+  /// (docs/performance.md).
+  StepperKind parachute_stepper = StepperKind::ros34pw2;
+  /// NOTE: 1e-7 is the loosest tolerance that keeps Calisto's apogee within 1 cm and its impact
+  /// point within 1 m of a 1e-13 reference (measured: 4.0 mm and 0.4 mm) and the launcher's
+  /// semi-major axis within 10 m (0.2 m); 1e-6 puts Calisto's apogee 14 cm off
+  /// (docs/performance.md).
+  double relative_tolerance = 1e-7;
+  double absolute_tolerance = 1e-7;  ///< on metres, m/s and kg alike
+  /// The first step after a start or a jump in the forces; 0: chosen from the state and its
+  /// derivatives (Hairer, Nørsett & Wanner's starting-step algorithm).
+  double initial_step_s = 0.0;
   double max_step_s = 10.0;
   double fixed_step_s = 0.01;  ///< rk4 only
   /// Sub-intervals per step in which every switching function is sampled, so that an event that
-  /// starts and ends inside one step is still seen.
-  int event_subdivisions = 2;
+  /// starts and ends inside one step is still seen; steps longer than event_max_check_s are cut
+  /// into as many more as that needs.
+  int event_subdivisions = 1;
+  /// Every switching function is sampled at least this often (Orekit's maxCheck): a crossing there
+  /// and back within a shorter time may be missed.
+  /// NOTE: a time, not a count per step, because the steps range from milliseconds (ignition) to
+  /// 10 s (under a parachute); 2 s keeps the short-event guarantee where it matters at a fraction
+  /// of the cost of sampling every step twice.
+  double event_max_check_s = 2.0;
   double event_time_tolerance_s = 1e-10;
   /// A flight that needs more steps than this stops with an error instead of running on (a
   /// near-singular state, a tolerance below what double precision can give).
