@@ -214,9 +214,21 @@ bool has_placemark(EventKind kind) {
   }
 }
 
-std::string kml_coordinates(const Sample& s) {
-  return format("%.9f,%.9f,%.3f", s.longitude_rad * kRadToDeg, s.geodetic_latitude_rad * kRadToDeg,
-                s.height_m);
+// value with `decimals` digits after the point, as printf's %.Nf gives it (both round exactly).
+// NOTE: std::to_chars, some 10× faster than printf: the flight path holds thousands of points.
+void append_fixed(std::string& out, double value, int decimals) {
+  char buffer[352];  // NOTE: DBL_MAX in fixed notation with 9 decimals fits
+  const auto [end, ec] =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  out.append(buffer, ec == std::errc() ? end : buffer);
+}
+
+void append_kml_coordinates(std::string& out, const Sample& s) {
+  append_fixed(out, s.longitude_rad * kRadToDeg, 9);
+  out += ',';
+  append_fixed(out, s.geodetic_latitude_rad * kRadToDeg, 9);
+  out += ',';
+  append_fixed(out, s.height_m, 3);
 }
 
 }  // namespace
@@ -458,8 +470,9 @@ void write_ground_track_kml(const std::filesystem::path& file, const MissionSett
     k += "      <name>" + xml_escape(placemark_name(e)) + "</name>\n";
     k += "      <description>" + xml_escape(description) + "</description>\n";
     k += "      <styleUrl>#event</styleUrl>\n";
-    k += "      <Point><altitudeMode>absolute</altitudeMode><coordinates>" + kml_coordinates(s) +
-         "</coordinates></Point>\n";
+    k += "      <Point><altitudeMode>absolute</altitudeMode><coordinates>";
+    append_kml_coordinates(k, s);
+    k += "</coordinates></Point>\n";
     k += "    </Placemark>\n";
   }
   k += "  </Folder>\n";
@@ -474,7 +487,7 @@ void write_ground_track_kml(const std::filesystem::path& file, const MissionSett
   k += "      <coordinates>\n";
   for (const Sample* s : unique) {
     k += "        ";
-    k += kml_coordinates(*s);
+    append_kml_coordinates(k, *s);
     k += '\n';
   }
   k += "      </coordinates>\n";
@@ -539,9 +552,9 @@ std::string format_summary_text(const MissionSettings& mission, const FlightResu
                     o.period_s / 60.0));
   }
   line("final time", format("%.3f s", m.final_time_s));
-  line("integration", format("%ld steps, %ld right-hand-side evaluations, %ld restarts",
-                             result.statistics.steps, result.statistics.rhs_evaluations,
-                             result.statistics.restarts));
+  line("integration",
+       format("%ld steps, %ld right-hand-side evaluations, %ld restarts", result.statistics.steps,
+              result.statistics.rhs_evaluations, result.statistics.restarts));
   return t;
 }
 

@@ -22,9 +22,13 @@ OutcomeStatistics describe(const std::vector<double>& values) {
   OutcomeStatistics s;
   s.count = v.size();
   if (v.empty()) return s;
+  // NOTE: summed as offsets from the first value, which keeps the digits that a plain sum of
+  // thousands of apogees near 3 km rounds away, and makes the mean of equal values exactly that
+  // value (σ = 0 studies equal their nominal).
+  const double shift = v.front();
   double sum = 0.0;
-  for (double x : v) sum += x;
-  s.mean = sum / static_cast<double>(v.size());
+  for (double x : v) sum += x - shift;
+  s.mean = shift + sum / static_cast<double>(v.size());
   if (v.size() > 1) {
     double ss = 0.0;
     for (double x : v) ss += (x - s.mean) * (x - s.mean);
@@ -44,16 +48,21 @@ OutcomeStatistics describe(const std::vector<double>& values) {
 Covariance2 covariance(const std::vector<double>& east, const std::vector<double>& north) {
   Covariance2 c;
   const std::size_t n = std::min(east.size(), north.size());
-  double se = 0.0, sn = 0.0;
+  // NOTE: offsets from the first point, as in describe().
+  double se = 0.0, sn = 0.0, shift_east = 0.0, shift_north = 0.0;
   for (std::size_t i = 0; i < n; ++i)
     if (std::isfinite(east[i]) && std::isfinite(north[i])) {
-      se += east[i];
-      sn += north[i];
+      if (c.count == 0) {
+        shift_east = east[i];
+        shift_north = north[i];
+      }
+      se += east[i] - shift_east;
+      sn += north[i] - shift_north;
       ++c.count;
     }
   if (c.count == 0) return c;
-  c.mean_east = se / static_cast<double>(c.count);
-  c.mean_north = sn / static_cast<double>(c.count);
+  c.mean_east = shift_east + se / static_cast<double>(c.count);
+  c.mean_north = shift_north + sn / static_cast<double>(c.count);
   if (c.count < 2) return c;
   double ee = 0.0, nn = 0.0, en = 0.0;
   for (std::size_t i = 0; i < n; ++i)

@@ -418,8 +418,8 @@ std::vector<double> draw_inputs(const std::vector<Dispersion>& dispersions, std:
 namespace {
 
 /// Flies sample `index` and returns its row of samples.csv; a failed flight is a row too.
-std::string fly(const io::MissionDocument& doc, const Frame& frame, std::uint64_t seed, long index,
-                bool& ok) {
+std::string fly(const io::MissionDocument& doc, io::MissionDocument::Workspace& workspace,
+                const Frame& frame, std::uint64_t seed, long index, bool& ok) {
   const std::vector<Dispersion>& dispersions = doc.dispersions();
   std::vector<double> inputs;
   std::vector<bool> given(dispersions.size(), true);
@@ -437,7 +437,7 @@ std::string fly(const io::MissionDocument& doc, const Frame& frame, std::uint64_
   std::string reason;
   ok = false;
   try {
-    MissionSettings m = index == 0 ? doc.nominal() : doc.read(inputs);
+    MissionSettings m = index == 0 ? doc.nominal() : doc.read(inputs, workspace);
     m.output.record_trajectory = false;
     m.output.interval_s = 0.0;  // summary outputs only: events and integrator sub-samples
     const FlightResult r = simulate(m);
@@ -807,12 +807,13 @@ StudyResult run_study(const MonteCarloOptions& options) {
   std::exception_ptr error;
   auto work = [&] {
     try {
+      io::MissionDocument::Workspace workspace(doc);
       for (;;) {
         if (stop_requested()) return;
         const std::size_t position = next.fetch_add(1);
         if (position >= todo.size()) return;
         bool ok = false;
-        std::string row = fly(doc, frame, options.seed, todo[position], ok);
+        std::string row = fly(doc, workspace, frame, options.seed, todo[position], ok);
         writer.submit(position, std::move(row), ok);
       }
     } catch (...) {

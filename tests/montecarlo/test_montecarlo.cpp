@@ -20,6 +20,7 @@
 #include "ascent/montecarlo/random.hpp"
 #include "ascent/montecarlo/statistics.hpp"
 #include "ascent/montecarlo/study.hpp"
+#include "ascent/simulation/simulation.hpp"
 
 namespace ascent::montecarlo {
 namespace {
@@ -584,6 +585,22 @@ TEST(MonteCarloStudy, TheDispersedExampleReads) {
   const io::MissionDocument doc(fs::path(ASCENT_EXAMPLES_DIR) / "calisto_dispersed.toml");
   EXPECT_EQ(doc.dispersions().size(), 14u);
   for (const auto& v : doc.nominal_values()) EXPECT_TRUE(v.has_value());
+}
+
+// A thread's workspace serves sample after sample: each read from it flies exactly as a read from
+// a fresh copy of the document (apogee and impact bit for bit).
+TEST(MonteCarloStudy, AWorkspaceReadEqualsAFreshRead) {
+  const io::MissionDocument doc(fs::path(ASCENT_EXAMPLES_DIR) / "calisto_dispersed.toml");
+  io::MissionDocument::Workspace workspace(doc);
+  for (long index : {1L, 2L, 3L}) {
+    const std::vector<double> inputs = draw_inputs(doc.dispersions(), 11, index);
+    MissionSettings reused = doc.read(inputs, workspace), fresh = doc.read(inputs);
+    reused.output.interval_s = fresh.output.interval_s = 0.0;
+    const FlightResult a = simulate(reused), b = simulate(fresh);
+    ASSERT_TRUE(a.summary.apogee && b.summary.apogee && a.summary.impact && b.summary.impact);
+    EXPECT_EQ(a.summary.apogee->height_m, b.summary.apogee->height_m) << index;
+    EXPECT_EQ(a.summary.impact->r_pcpf_m, b.summary.impact->r_pcpf_m) << index;
+  }
 }
 
 }  // namespace
