@@ -46,13 +46,17 @@ int run_atmosphere(const std::string& model, double from_m, double to_m, double 
 /// Streams samples to trajectory.csv and keeps them for the ground track.
 class TrajectoryRecorder : public ascent::SampleSink {
  public:
-  explicit TrajectoryRecorder(const fs::path& file) : csv_(file) {}
+  /// expected_samples: room reserved up front. NOTE: growing by doubling copied the history
+  /// twice over, and each page first touched costs a fault (a third of `ascent run`'s time).
+  TrajectoryRecorder(const fs::path& file, std::size_t expected_samples) : csv_(file) {
+    samples_.reserve(expected_samples);
+  }
   void on_sample(const ascent::Sample& s) override {
     csv_.on_sample(s);
     samples_.push_back(s);
   }
   void close() { csv_.close(); }
-  const std::vector<ascent::Sample>& samples() const { return samples_; }
+  std::vector<ascent::Sample> take_samples() { return std::move(samples_); }
 
  private:
   ascent::io::TrajectoryCsvWriter csv_;
@@ -83,10 +87,15 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
   ascent::FlightResult result;
   std::vector<ascent::Sample> samples;
   {
-    TrajectoryRecorder recorder(part);
+    const double interval = mission.output.interval_s;
+    const std::size_t expected =
+        interval > 0.0
+            ? static_cast<std::size_t>(std::min(mission.end.max_time_s / interval + 2.0, 1e6))
+            : 0;
+    TrajectoryRecorder recorder(part, expected);
     result = ascent::simulate(mission, &recorder);
     recorder.close();
-    samples = recorder.samples();
+    samples = recorder.take_samples();
   }
   fs::rename(part, out_dir / "trajectory.csv");
   ascent::io::write_events_csv(out_dir / "events.csv", result.events);

@@ -261,6 +261,7 @@ const std::vector<std::string>& trajectory_columns() {
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::filesystem::path& file)
     : file_(file), out_(std::fopen(file.c_str(), "wb")) {
   if (!out_) cannot_write(file_);
+  std::setvbuf(out_.get(), buffer_.data(), _IOFBF, buffer_.size());
   line_.reserve(1024);
   append_header(line_, trajectory_columns());
   if (std::fwrite(line_.data(), 1, line_.size(), out_.get()) != line_.size()) fail();

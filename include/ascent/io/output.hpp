@@ -53,6 +53,9 @@ class TrajectoryCsvWriter : public SampleSink {
   void fail() const;
 
   std::filesystem::path file_;
+  /// NOTE: stdio's 4 KiB buffer made one write(2) per 7 rows; the flushes every kFlushRows rows
+  /// (about 37 KiB) then fit in one. Declared before out_, so it outlives the FILE that uses it.
+  std::vector<char> buffer_ = std::vector<char>(1 << 16);
   std::unique_ptr<std::FILE, FileCloser> out_;
   std::string line_;
   long rows_ = 0;

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Builds the benchmarks (Release, build-bench/) and measures every figure of the README's
+# performance table: the Google Benchmark suite, the accuracy-for-cost study, the whole
+# `ascent run` with hyperfine, and Monte Carlo studies from the command line.
+# Run scripts/setup.sh first (it installs libbenchmark-dev and hyperfine).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release -DASCENT_BUILD_BENCHMARKS=ON \
+  -DASCENT_BUILD_TESTS=OFF > /dev/null
+cmake --build build-bench -j "$(nproc)" 2>&1 | tail -n 1
+echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "== load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+build-bench/bench/ascent_bench --benchmark_min_time=0.5
+echo "== accuracy for cost (docs/performance.md)"
+build-bench/bench/ascent_study_accuracy
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+echo "== the whole command, with every output"
+hyperfine --warmup 3 --runs 30 \
+  "build-bench/ascent run examples/calisto.toml --out $out/run"
+echo "== Monte Carlo from the command line (summary outputs)"
+for threads in 1 2; do
+  rm -rf "$out/mc"
+  build-bench/ascent montecarlo examples/calisto_dispersed.toml --samples 20000 \
+    --threads "$threads" --out "$out/mc" | head -n 1
+done
+rm -rf "$out/mc"
+build-bench/ascent montecarlo examples/calisto_dispersed.toml --samples 100000 --out "$out/mc" |
+  head -n 1
