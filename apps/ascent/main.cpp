@@ -43,24 +43,24 @@ int run_atmosphere(const std::string& model, double from_m, double to_m, double 
   return 0;
 }
 
-/// Streams samples to trajectory.csv and keeps them for the ground track.
+/// Streams samples to trajectory.csv and keeps their track points for the ground track.
 class TrajectoryRecorder : public ascent::SampleSink {
  public:
   /// expected_samples: room reserved up front. NOTE: growing by doubling copied the history
   /// twice over, and each page first touched costs a fault (a third of `ascent run`'s time).
   TrajectoryRecorder(const fs::path& file, std::size_t expected_samples) : csv_(file) {
-    samples_.reserve(expected_samples);
+    track_.reserve(expected_samples);
   }
   void on_sample(const ascent::Sample& s) override {
     csv_.on_sample(s);
-    samples_.push_back(s);
+    track_.push_back(ascent::io::TrackPoint::of(s));
   }
   void close() { csv_.close(); }
-  std::vector<ascent::Sample> take_samples() { return std::move(samples_); }
+  std::vector<ascent::io::TrackPoint> take_track() { return std::move(track_); }
 
  private:
   ascent::io::TrajectoryCsvWriter csv_;
-  std::vector<ascent::Sample> samples_;
+  std::vector<ascent::io::TrackPoint> track_;
 };
 
 int run_plots(const fs::path& dir) {
@@ -85,7 +85,7 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
   // interrupted or failed run never leaves something that looks like a finished result.
   const fs::path part = out_dir / "trajectory.csv.part";
   ascent::FlightResult result;
-  std::vector<ascent::Sample> samples;
+  std::vector<ascent::io::TrackPoint> track;
   {
     const double interval = mission.output.interval_s;
     const std::size_t expected =
@@ -95,12 +95,12 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
     TrajectoryRecorder recorder(part, expected);
     result = ascent::simulate(mission, &recorder);
     recorder.close();
-    samples = recorder.take_samples();
+    track = recorder.take_track();
   }
   fs::rename(part, out_dir / "trajectory.csv");
   ascent::io::write_events_csv(out_dir / "events.csv", result.events);
   ascent::io::write_summary_json(out_dir / "summary.json", mission, result);
-  ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, samples, result.events);
+  ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, track, result.events);
   std::cout << ascent::io::format_summary_text(mission, result);
   std::cout << "results: " << out_dir.string()
             << "/ (trajectory.csv, events.csv, summary.json, ground_track.kml)\n";

@@ -223,7 +223,7 @@ void append_fixed(std::string& out, double value, int decimals) {
   out.append(buffer, ec == std::errc() ? end : buffer);
 }
 
-void append_kml_coordinates(std::string& out, const Sample& s) {
+void append_kml_coordinates(std::string& out, const TrackPoint& s) {
   append_fixed(out, s.longitude_rad * kRadToDeg, 9);
   out += ',';
   append_fixed(out, s.geodetic_latitude_rad * kRadToDeg, 9);
@@ -418,20 +418,28 @@ void write_summary_json(const std::filesystem::path& file, const MissionSettings
 void write_ground_track_kml(const std::filesystem::path& file, const MissionSettings& mission,
                             const std::vector<Sample>& trajectory,
                             const std::vector<EventRecord>& events) {
+  std::vector<TrackPoint> points;
+  points.reserve(trajectory.size());
+  for (const Sample& s : trajectory) points.push_back(TrackPoint::of(s));
+  write_ground_track_kml(file, mission, points, events);
+}
+
+void write_ground_track_kml(const std::filesystem::path& file, const MissionSettings& mission,
+                            const std::vector<TrackPoint>& trajectory,
+                            const std::vector<EventRecord>& events) {
   // The path: samples and event states merged in time order, one point per distinct time.
-  std::vector<const Sample*> path;
+  std::vector<TrackPoint> path = trajectory;
   path.reserve(trajectory.size() + events.size());
-  for (const Sample& s : trajectory) path.push_back(&s);
-  for (const EventRecord& e : events) path.push_back(&e.state);
+  for (const EventRecord& e : events) path.push_back(TrackPoint::of(e.state));
   std::stable_sort(path.begin(), path.end(),
-                   [](const Sample* a, const Sample* b) { return a->time_s < b->time_s; });
+                   [](const TrackPoint& a, const TrackPoint& b) { return a.time_s < b.time_s; });
   // NOTE: at equal times keep the last (an event's state is after its action).
-  std::vector<const Sample*> unique;
-  for (const Sample* s : path) {
-    if (!unique.empty() && unique.back()->time_s == s->time_s)
-      unique.back() = s;
+  std::vector<TrackPoint> unique;
+  for (const TrackPoint& p : path) {
+    if (!unique.empty() && unique.back().time_s == p.time_s)
+      unique.back() = p;
     else
-      unique.push_back(s);
+      unique.push_back(p);
   }
 
   std::string k;
@@ -472,7 +480,7 @@ void write_ground_track_kml(const std::filesystem::path& file, const MissionSett
     k += "      <description>" + xml_escape(description) + "</description>\n";
     k += "      <styleUrl>#event</styleUrl>\n";
     k += "      <Point><altitudeMode>absolute</altitudeMode><coordinates>";
-    append_kml_coordinates(k, s);
+    append_kml_coordinates(k, TrackPoint::of(s));
     k += "</coordinates></Point>\n";
     k += "    </Placemark>\n";
   }
@@ -486,9 +494,9 @@ void write_ground_track_kml(const std::filesystem::path& file, const MissionSett
   k += "      <tessellate>0</tessellate>\n";
   k += "      <altitudeMode>absolute</altitudeMode>\n";
   k += "      <coordinates>\n";
-  for (const Sample* s : unique) {
+  for (const TrackPoint& p : unique) {
     k += "        ";
-    append_kml_coordinates(k, *s);
+    append_kml_coordinates(k, p);
     k += '\n';
   }
   k += "      </coordinates>\n";

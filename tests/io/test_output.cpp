@@ -624,6 +624,15 @@ TEST_F(OutputFiles, KmlIsWellFormedWithPathAndPlacemarks) {
   }
 }
 
+// The command line keeps only the track points of the time history for the KML: the file must be
+// the one written from the whole samples, byte for byte.
+TEST_F(OutputFiles, KmlFromTrackPointsEqualsKmlFromSamples) {
+  std::vector<TrackPoint> track;
+  for (const Sample& s : memory_->trajectory) track.push_back(TrackPoint::of(s));
+  write_ground_track_kml(*dir_ / "from_points.kml", *mission_, track, memory_->events);
+  EXPECT_EQ(read_text(*dir_ / "from_points.kml"), read_text(*dir_ / "ground_track.kml"));
+}
+
 TEST_F(OutputFiles, KmlEscapesNames) {
   MissionSettings m = *mission_;
   m.name = "Tom & Jerry's <rocket> \"1\"";

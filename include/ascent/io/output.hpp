@@ -85,6 +85,23 @@ void write_ground_track_kml(const std::filesystem::path& file, const MissionSett
                             const std::vector<Sample>& trajectory,
                             const std::vector<EventRecord>& events);
 
+/// What the ground track needs of a sample: time (s), longitude and geodetic latitude (rad),
+/// height above the ellipsoid (m). NOTE: a tenth of a Sample's size, so that a long time history
+/// can be kept for the track at little memory.
+struct TrackPoint {
+  double time_s = 0.0;
+  double longitude_rad = 0.0;
+  double geodetic_latitude_rad = 0.0;
+  double height_m = 0.0;
+  static TrackPoint of(const Sample& s) {
+    return {s.time_s, s.longitude_rad, s.geodetic_latitude_rad, s.height_m};
+  }
+};
+/// The same from the track points of the time history.
+void write_ground_track_kml(const std::filesystem::path& file, const MissionSettings& mission,
+                            const std::vector<TrackPoint>& trajectory,
+                            const std::vector<EventRecord>& events);
+
 /// The short human summary the command line prints, one quantity per line, each with its unit:
 /// termination and final time, apogee, rail exit, max dynamic pressure, Mach, speed and
 /// acceleration, burnouts, impact or orbit, integration statistics.
