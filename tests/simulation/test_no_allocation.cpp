@@ -14,6 +14,9 @@ std::atomic<long> g_allocations{0};
 
 // NOTE: replacing the global allocation functions counts every allocation in this test binary; the
 // counter is only read around simulate() calls below, so other tests are unaffected.
+// NOTE: GCC 12 sees these replacements inlined next to a std::string's delete and reports
+// malloc/free as mismatched with new/delete (-Wmismatched-new-delete): here they are the pair.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -49,6 +52,32 @@ MissionSettings orbit(double revolutions) {
   return m;
 }
 
+// A body falling under an open parachute from `height_m`: the descent settles and goes on with
+// the stiff stepper (ROS34PW2), whose steps the count must cover too.
+MissionSettings parachute_descent(double height_m) {
+  MissionSettings m;
+  m.planet = earth_wgs84();
+  m.gravitation = GravitationKind::zonal;
+  m.atmosphere = Atmosphere(Us1976Atmosphere{});
+  FreeStart f;
+  f.position = {0.6, -1.9, height_m};
+  f.v_rel_ned_m_s = Vec3(5.0, 0.0, 20.0);
+  m.free_start = f;
+  StageSettings s;
+  s.structure_mass_kg = 20.0;
+  s.aerodynamics.reference_area_m2 = 0.02;
+  s.aerodynamics.cd_power_off = LinearTable({0.0}, {0.5});
+  m.vehicle.stages.push_back(s);
+  ParachuteSettings chute;
+  chute.cd_area_m2 = 8.0;
+  chute.trigger = ParachuteTrigger::time;
+  chute.value = 0.5;
+  m.vehicle.parachutes.push_back(chute);
+  m.end.max_time_s = 1e5;
+  m.output.interval_s = 0.0;
+  return m;
+}
+
 long allocations_of(const MissionSettings& m, long& steps) {
   const long before = g_allocations.load();
   const FlightResult r = simulate(m);
@@ -67,4 +96,17 @@ TEST(NoAllocation, AllocationsDoNotGrowWithTheNumberOfSteps) {
   const long long_flight = allocations_of(orbit(8.0), steps_long);
   EXPECT_GT(steps_long, 5 * steps_short);
   EXPECT_EQ(long_flight, short_flight) << "steps " << steps_short << " vs " << steps_long;
+}
+
+TEST(NoAllocation, TheStiffParachuteStepperAllocatesNothingEither) {
+  long steps_short = 0, steps_long = 0;
+  allocations_of(parachute_descent(3000.0), steps_short);
+  const long short_flight = allocations_of(parachute_descent(3000.0), steps_short);
+  const long long_flight = allocations_of(parachute_descent(30000.0), steps_long);
+  EXPECT_GT(steps_long, 2 * steps_short);
+  EXPECT_EQ(long_flight, short_flight) << "steps " << steps_short << " vs " << steps_long;
+  // The stiff stepper did fly the descent: DOPRI5 alone needs several times the steps.
+  MissionSettings explicit_only = parachute_descent(30000.0);
+  explicit_only.integrator.parachute_stepper = explicit_only.integrator.stepper;
+  EXPECT_GT(simulate(explicit_only).statistics.steps, 3 * steps_long);
 }
