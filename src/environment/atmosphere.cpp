@@ -326,6 +326,13 @@ AtmosphereState Us1976Atmosphere::at(double geometric_height_m) const {
                         ? base_p * std::exp(kLayerIsothermal[b] * dh)
                         : base_p * std::exp(kLayerExponent[b] * std::log(tm * kLayerInvBaseT[b]));
     s.density_kg_m3 = s.pressure_Pa * density_per_pressure;
+    // dρ/dH = −ρ (g0 M0 / R* + L_b) / T_M from ρ = p M0 / (R* T_M) and hydrostatics (eq. 33's
+    // derivation), times dH/dz = (r0 / (r0 + z))²; zero below the model's floor.
+    const double dh_dz = kUs1976EarthRadius / (kUs1976EarthRadius + z);
+    s.density_gradient_kg_m4 =
+        geometric_height_m < kLowestHeight_m
+            ? 0.0
+            : -s.density_kg_m3 * (kHydrostatic + kLayerLapse[b]) / tm * dh_dz * dh_dz;
     double ratio = 1.0;
     if (z > 80000.0) {
       const double x = (z - 80000.0) / 500.0;
@@ -382,6 +389,7 @@ AtmosphereState ExponentialAtmosphere::at(double height_m) const {
     validate();
   AtmosphereState s;
   s.density_kg_m3 = surface_density_kg_m3 * std::exp(-height_m / scale_height_m);
+  s.density_gradient_kg_m4 = -s.density_kg_m3 / scale_height_m;
   if (!std::isfinite(s.density_kg_m3))
     throw DomainError("ExponentialAtmosphere: density overflows at height " +
                       io::format_number(height_m) + " m");
@@ -497,6 +505,7 @@ Atmosphere::Atmosphere(AtmosphereModel model, double density_scale)
 AtmosphereState Atmosphere::at(double height_m) const {
   AtmosphereState s = std::visit([height_m](const auto& m) { return m.at(height_m); }, model_);
   s.density_kg_m3 *= density_scale_;
+  s.density_gradient_kg_m4 *= density_scale_;
   return s;
 }
 

@@ -476,9 +476,13 @@ class FlightRunner {
   double dynamic_pressure_rate(const State& x, const PointData& p) {
     const double h = p.f.local.height_m;
     const double dh = 0.5;
-    const double drho = (mission_.atmosphere.at(h + dh).density_kg_m3 -
-                         mission_.atmosphere.at(h - dh).density_kg_m3) /
-                        (2.0 * dh);
+    // NOTE: the model's closed form where it has one (US 1976 below 86 km): two calls fewer at
+    // every sub-sample, 5% of a Calisto flight.
+    const double drho = std::isfinite(p.f.air.density_gradient_kg_m4)
+                            ? p.f.air.density_gradient_kg_m4
+                            : (mission_.atmosphere.at(h + dh).density_kg_m3 -
+                               mission_.atmosphere.at(h - dh).density_kg_m3) /
+                                  (2.0 * dh);
     Vec3 a_air = model_.relative_acceleration(p.f, p.rel.r_pcpf_m, p.rel.v_rel_pcpf_m_s, x[6]);
     if (!mission_.wind.is_calm()) {
       const Vec2 dw = (mission_.wind.velocity_en(h + dh) - mission_.wind.velocity_en(h - dh)) /

@@ -685,3 +685,42 @@ TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaTo1e12) {
 }
 
 }  // namespace ascent
+
+namespace ascent {
+namespace {
+
+// The closed-form dρ/dz of US 1976 below 86 km against a central difference of the densities
+// (step 0.05 m: truncation ρ''' δ² / 6 ≈ 1e-13 relative, round-off ≈ 1e-16 / 0.05 ≈ 2e-15 of ρ
+// per metre), away from the layer bases where the derivative jumps. 1e-7 relative covers the
+// difference's round-off at the lowest densities.
+TEST(AtmosphereUs1976, DensityGradientAgreesWithADifferenceOfDensities) {
+  const Us1976Atmosphere us76;
+  const double r0 = kUs1976EarthRadius;
+  const double bases_m[] = {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0};
+  for (double z = -4900.0; z < 85900.0; z += 37.0) {
+    const double H = r0 * z / (r0 + z);
+    bool near_base = false;
+    for (double b : bases_m) near_base = near_base || std::abs(H - b) < 1.0;
+    if (near_base) continue;
+    const double d = 0.05;
+    const double numeric = (us76.at(z + d).density_kg_m3 - us76.at(z - d).density_kg_m3) / (2 * d);
+    const double closed = us76.at(z).density_gradient_kg_m4;
+    EXPECT_NEAR(closed, numeric, 1e-7 * std::abs(numeric) + 1e-15) << z;
+  }
+  // Below the model's floor the state is held, so the density does not change.
+  EXPECT_EQ(us76.at(-6000.0).density_gradient_kg_m4, 0.0);
+  // Above 86 km the model gives none: the caller differences at().
+  EXPECT_TRUE(std::isnan(us76.at(90000.0).density_gradient_kg_m4));
+}
+
+TEST(AtmosphereModels, ExponentialAndScaledDensityGradients) {
+  const ExponentialAtmosphere e{1.2, 8000.0, 280.0};
+  const AtmosphereState s = e.at(3000.0);
+  EXPECT_DOUBLE_EQ(s.density_gradient_kg_m4, -s.density_kg_m3 / 8000.0);
+  const Atmosphere scaled(Us1976Atmosphere{}, 1.1);
+  const AtmosphereState a = scaled.at(2000.0), b = Us1976Atmosphere{}.at(2000.0);
+  EXPECT_DOUBLE_EQ(a.density_gradient_kg_m4, 1.1 * b.density_gradient_kg_m4);
+}
+
+}  // namespace
+}  // namespace ascent
