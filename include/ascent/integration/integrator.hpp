@@ -3,7 +3,7 @@
 // across: the caller restarts there).
 //
 //  - dopri5: Dormand & Prince (1980) 5(4) with its native 4th-order dense output (Shampine 1986),
-//    Odeint's dense_output_runge_kutta; error control per component on |err| ≤ abs + rel |x|.
+//    dormand_prince.hpp; error control per component on |err| ≤ abs + rel (|x| + h |ẋ|).
 //  - rkf78: Fehlberg (1968) 7(8), controlled; the state inside a step is computed by re-taking the
 //    7th-order step from its start to the requested time, so it keeps the method's full order.
 //  - rk4: classical Runge–Kutta, fixed step; inside a step likewise by re-stepping.
@@ -16,6 +16,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "ascent/dynamics/flight_model.hpp"
+#include "ascent/integration/dormand_prince.hpp"
 #include "ascent/integration/rosenbrock_w.hpp"
 
 namespace ascent {
@@ -32,8 +33,7 @@ class Integrator {
  public:
   explicit Integrator(const IntegratorSettings& s)
       : settings_(s),
-        dense_(boost::numeric::odeint::make_dense_output(s.absolute_tolerance, s.relative_tolerance,
-                                                         s.max_step_s, Dopri5())),
+        dopri5_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
         controlled78_(typename Controlled78::error_checker_type(s.absolute_tolerance,
                                                                 s.relative_tolerance, 1.0, 1.0)),
         rosenbrock_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
@@ -61,7 +61,7 @@ class Integrator {
     if (!(keep_step && dt_ > 0.0))
       dt_ = settings_.initial_step_s > 0.0 ? settings_.initial_step_s : starting_step(x, t);
     dt_ = std::min(dt_, settings_.max_step_s);
-    if (kind_ == StepperKind::dopri5) dense_.initialize(x, t, dt_);
+    if (kind_ == StepperKind::dopri5) dopri5_.initialize(system_, x, t, dt_);
     if (kind_ == StepperKind::ros34pw2) rosenbrock_.initialize(system_, x, t, dt_);
   }
 
@@ -82,14 +82,10 @@ class Integrator {
         break;
       }
       case StepperKind::dopri5: {
-        if (dense_.current_time_step() > remaining)
-          dense_.initialize(dense_.current_state(), dense_.current_time(), remaining);
-        dense_.do_step(system_);
-        t_ = dense_.current_time();
-        // NOTE: t + (t_limit − t) can differ from t_limit by an ulp; land exactly on it.
-        if (std::abs(t_ - t_limit) <= 1e-13 * std::max(1.0, std::abs(t_limit))) t_ = t_limit;
-        x_ = dense_.current_state();
-        dt_ = dense_.current_time_step();
+        rejected_ += dopri5_.do_step(system_, t_limit);
+        t_ = dopri5_.current_time();
+        x_ = dopri5_.current_state();
+        dt_ = dopri5_.current_time_step();
         ++steps_;
         break;
       }
@@ -135,7 +131,7 @@ class Integrator {
     }
     switch (kind_) {
       case StepperKind::dopri5:
-        dense_.calc_state(t, out);
+        dopri5_.calc_state(t, out);
         return;
       case StepperKind::ros34pw2:
         rosenbrock_.calc_state(t, out);
@@ -196,14 +192,12 @@ class Integrator {
   long rejected_steps() const { return rejected_; }
 
  private:
-  using Dopri5 = boost::numeric::odeint::runge_kutta_dopri5<State>;
-  using Dense = boost::numeric::odeint::result_of::make_dense_output<Dopri5>::type;
   using Rkf78 = boost::numeric::odeint::runge_kutta_fehlberg78<State>;
   using Controlled78 = boost::numeric::odeint::controlled_runge_kutta<Rkf78>;
 
   IntegratorSettings settings_;
   System system_{};
-  Dense dense_;
+  DormandPrince5<7> dopri5_;
   Rkf78 rkf78_;
   Controlled78 controlled78_;
   boost::numeric::odeint::runge_kutta4<State> rk4_;
