@@ -689,10 +689,10 @@ TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaTo1e12) {
 namespace ascent {
 namespace {
 
-// The closed-form dρ/dz of US 1976 below 86 km against a central difference of the densities
-// (step 0.05 m: truncation ρ''' δ² / 6 ≈ 1e-13 relative, round-off ≈ 1e-16 / 0.05 ≈ 2e-15 of ρ
-// per metre), away from the layer bases where the derivative jumps. 1e-7 relative covers the
-// difference's round-off at the lowest densities.
+// The closed-form dρ/dz of US 1976 below 86 km against a central difference of the densities,
+// away from the layer bases where the derivative jumps. Step δ = 0.05 m: truncation (δ/H)²/6 ≈
+// 1e-11 relative (H ≈ 6 km the density scale height); the densities' own error (≈ 6e-15 relative,
+// the exp/log pressure form) is divided by δ/H, ≈ 1.5e-9 relative. Hence 5e-9 (7e-10 measured).
 TEST(AtmosphereUs1976, DensityGradientAgreesWithADifferenceOfDensities) {
   const Us1976Atmosphere us76;
   const double r0 = kUs1976EarthRadius;
@@ -705,7 +705,7 @@ TEST(AtmosphereUs1976, DensityGradientAgreesWithADifferenceOfDensities) {
     const double d = 0.05;
     const double numeric = (us76.at(z + d).density_kg_m3 - us76.at(z - d).density_kg_m3) / (2 * d);
     const double closed = us76.at(z).density_gradient_kg_m4;
-    EXPECT_NEAR(closed, numeric, 1e-7 * std::abs(numeric) + 1e-15) << z;
+    EXPECT_NEAR(closed, numeric, 5e-9 * std::abs(numeric)) << z;
   }
   // Below the model's floor the state is held, so the density does not change.
   EXPECT_EQ(us76.at(-6000.0).density_gradient_kg_m4, 0.0);

@@ -6,57 +6,31 @@
 
 #include <cmath>
 
+#include "../support/ode_problems.hpp"
 #include "ascent/integration/rosenbrock_w.hpp"
 
 using namespace ascent;
 
+using namespace ascent::test_problems;
+
 namespace {
 
-using Vec2 = std::array<double, 2>;
-
-// A damped, driven pendulum: nonlinear, non-autonomous, smooth.
-struct Pendulum {
-  long* evaluations;
-  void operator()(const Vec2& y, Vec2& dy, double t) const {
-    ++*evaluations;
-    dy = {y[1], -std::sin(y[0]) - 0.3 * y[1] * std::abs(y[1]) + 0.1 * std::cos(t)};
-  }
-};
-
-// Fixed steps of h: a tolerance no step can fail and a largest step of h.
-Vec2 fly_fixed(double h, int steps, int jacobian_refresh_steps) {
+RosenbrockW34<2>::Settings refreshing_every(int steps) {
   RosenbrockW34<2>::Settings s;
-  s.absolute_tolerance = s.relative_tolerance = 1e300;
-  s.max_step = h;
-  s.jacobian_refresh_steps = jacobian_refresh_steps;
-  RosenbrockW34<2> stepper(s);
-  long n = 0;
-  Pendulum f{&n};
-  stepper.initialize(f, {1.0, 0.0}, 0.0, h);
-  for (int i = 0; i < steps; ++i) stepper.do_step(f, (i + 1) * h);
-  return stepper.current_state();
-}
-
-double distance(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
-
-// Observed order from three step sizes h, h/2, h/4 (Richardson: no exact solution needed).
-double observed_order(int jacobian_refresh_steps) {
-  const Vec2 y1 = fly_fixed(2.0 / 20, 20, jacobian_refresh_steps);
-  const Vec2 y2 = fly_fixed(2.0 / 40, 40, jacobian_refresh_steps);
-  const Vec2 y3 = fly_fixed(2.0 / 80, 80, jacobian_refresh_steps);
-  return std::log2(distance(y1, y2) / distance(y2, y3));
+  s.jacobian_refresh_steps = steps;
+  return s;
 }
 
 }  // namespace
 
 TEST(RosenbrockW, IsThirdOrder) {
   // NOTE: 3 ± 0.15: the asymptotic regime at h = 0.1 … 0.025 on this problem (3.05 measured).
-  EXPECT_NEAR(observed_order(1), 3.0, 0.15);
+  EXPECT_NEAR(observed_order<RosenbrockW34<2>>(refreshing_every(1), 0.1), 3.0, 0.15);
 }
 
 TEST(RosenbrockW, KeepsItsOrderWithAStaleJacobian) {
   // W formed once at t = 0 and never again: a W-method's order does not depend on W.
-  EXPECT_NEAR(observed_order(1'000'000), 3.0, 0.15);
+  EXPECT_NEAR(observed_order<RosenbrockW34<2>>(refreshing_every(1'000'000), 0.1), 3.0, 0.15);
 }
 
 // Prothero–Robinson: y' = λ (y − cos t) − sin t, y(0) = 1, exact y = cos t, λ = −10⁶. An explicit
@@ -69,51 +43,49 @@ TEST(RosenbrockW, StiffProtheroRobinsonByAccuracyAlone) {
       dy[0] = -1e6 * (y[0] - std::cos(t)) - std::sin(t);
     }
   };
-  RosenbrockW34<1>::Settings s;
-  s.absolute_tolerance = s.relative_tolerance = 1e-8;
-  RosenbrockW34<1> stepper(s);
-  long n = 0;
-  Stiff f{&n};
-  stepper.initialize(f, {1.0}, 0.0, 1e-3);
+  auto fly = [](double tolerance, int& steps) {
+    RosenbrockW34<1>::Settings s;
+    s.absolute_tolerance = s.relative_tolerance = tolerance;
+    RosenbrockW34<1> stepper(s);
+    long n = 0;
+    Stiff f{&n};
+    stepper.initialize(f, {1.0}, 0.0, 1e-3);
+    steps = 0;
+    double worst = 0.0;
+    while (stepper.current_time() < 10.0) {
+      stepper.do_step(f, 10.0);
+      ++steps;
+      worst =
+          std::max(worst, std::abs(stepper.current_state()[0] - std::cos(stepper.current_time())));
+    }
+    EXPECT_EQ(stepper.current_time(), 10.0);  // landed exactly on the limit
+    return worst;
+  };
+  // The exact solution is the reference, so what is tested is tolerance proportionality: the
+  // global error stays a small multiple of the per-step tolerance (measured 1.1×, 15× and 17× at
+  // 1e-6, 1e-8 and 1e-10; the steps there are up to 1 s long) and falls with it (by 7.5× and
+  // 87× measured; at 1e-6 the whole 10 s takes 7 steps).
   int steps = 0;
-  double worst = 0.0;
-  while (stepper.current_time() < 10.0) {
-    stepper.do_step(f, 10.0);
-    ++steps;
-    worst = std::max(worst, std::abs(stepper.current_state()[0] - std::cos(stepper.current_time())));
+  double previous = 0.0;
+  for (double tolerance : {1e-6, 1e-8, 1e-10}) {
+    const double error = fly(tolerance, steps);
+    EXPECT_LT(error, 30.0 * tolerance) << tolerance;
+    if (previous > 0.0) {
+      EXPECT_LT(error, previous / 5.0) << tolerance;
+    }
+    previous = error;
+    EXPECT_LT(steps, 200) << tolerance;  // 63 measured at 1e-10; an explicit method: 3e6
   }
-  EXPECT_EQ(stepper.current_time(), 10.0);  // landed exactly on the limit
-  EXPECT_LT(worst, 1e-6);  // NOTE: global error, 15 × the per-step tolerance (1.5e-7 measured)
-  EXPECT_LT(steps, 2000) << steps;
 }
 
 // The cubic Hermite interpolant is exact at the ends and O(h⁴) inside, like the step itself: on
 // y' = y the error at mid-step falls 16-fold when h halves.
 TEST(RosenbrockW, DenseOutputIsFourthOrderInsideAStep) {
-  struct Growth {
-    long* evaluations;
-    void operator()(const std::array<double, 1>& y, std::array<double, 1>& dy, double) const {
-      ++*evaluations;
-      dy[0] = y[0];
-    }
-  };
-  auto mid_step_error = [](double h) {
-    RosenbrockW34<1>::Settings s;
-    s.absolute_tolerance = s.relative_tolerance = 1e300;
-    s.max_step = h;
-    RosenbrockW34<1> stepper(s);
-    long n = 0;
-    Growth f{&n};
-    stepper.initialize(f, {1.0}, 0.0, h);
-    stepper.do_step(f, h);
-    std::array<double, 1> mid, end;
-    stepper.calc_state(0.5 * h, mid);
-    stepper.calc_state(h, end);
-    EXPECT_EQ(end[0], stepper.current_state()[0]);
-    return std::abs(mid[0] - std::exp(0.5 * h));
-  };
-  const double ratio = mid_step_error(0.1) / mid_step_error(0.05);
-  EXPECT_NEAR(std::log2(ratio), 4.0, 0.3);
+  double end_error = 0.0;
+  const double coarse = mid_step_error<RosenbrockW34<1>>(0.1, end_error);
+  EXPECT_EQ(end_error, 0.0);
+  const double fine = mid_step_error<RosenbrockW34<1>>(0.05, end_error);
+  EXPECT_NEAR(std::log2(coarse / fine), 4.0, 0.3);
 }
 
 TEST(RosenbrockW, StepUnderflowIsAnError) {

@@ -23,8 +23,10 @@ TEST(CalistoFlight, FliesToApogeeAndLands) {
 
 // Under a parachute the flight switches to ROS34PW2 once the descent has settled (the settled
 // descent is stiff: DOPRI5's step is held near 3.3 V_t/(2g) by stability). Against an all-DOPRI5
-// flight at 1e-11, the default flight lands within 5 cm (the accuracy-for-cost criterion is 1 m;
-// measured 1.3 mm) for far fewer evaluations, and its ascent is the same flight bit for bit.
+// flight at 1e-11 (itself within 4e-6 m of the 1e-13 reference, docs/performance.md), the default
+// flight lands within 1 cm, 1 cm / 5.2 m/s in time: the default tolerance's own error, 1.3 mm, with
+// room for other step sequences (the accuracy-for-cost criterion is 1 m). Far fewer evaluations,
+// and the ascent is the same flight bit for bit.
 TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings explicit_only = m;
@@ -35,8 +37,10 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   ASSERT_TRUE(r.summary.impact && e.summary.impact && ref.summary.impact);
   EXPECT_EQ(r.summary.apogee->time_s, e.summary.apogee->time_s);
   EXPECT_EQ(r.summary.apogee->height_m, e.summary.apogee->height_m);
-  EXPECT_LT((r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm(), 0.05);
-  EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 1e-2);
+  EXPECT_LT((r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm(), 0.01);
+  EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.01 / 5.2);
+  // The settled terminal speed, set by the density at the ground, which 1 cm of height moves by
+  // 1e-6 relative.
   EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-4);
   EXPECT_LT(r.statistics.rhs_evaluations, 0.7 * e.statistics.rhs_evaluations);
 }

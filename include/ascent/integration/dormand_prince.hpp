@@ -19,9 +19,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <string>
 
-#include "ascent/math/types.hpp"
+#include "ascent/integration/step_control.hpp"
 
 namespace ascent {
 
@@ -67,9 +66,7 @@ class DormandPrince5 {
         dt_ = std::min(next, settings_.max_step);
         return rejected;
       }
-      ++rejected;
-      if (rejected > 500 || !(h > 1e-14 * std::max(1.0, std::abs(t0_))))
-        throw DomainError("dopri5: step size underflow at t = " + std::to_string(t0_) + " s");
+      require_step_possible("dopri5", ++rejected, 500, h, t0_);
       dt_ = std::min(h * std::max(std::isfinite(e) ? 0.9 * std::pow(e, -1.0 / 3.0) : 0.0, 0.2),
                      settings_.max_step);
     }
@@ -150,8 +147,7 @@ class DormandPrince5 {
                               kE6 * k6_[i] + kE7 * k7_[i]);
       const double scale = settings_.absolute_tolerance +
                            settings_.relative_tolerance * (std::abs(x0_[i]) + h * std::abs(k1_[i]));
-      const double r = std::abs(err) / scale;
-      if (!(r <= worst)) worst = std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
+      worst = worse_error_ratio(worst, err, scale);
     }
     return worst;
   }

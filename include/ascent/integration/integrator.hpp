@@ -47,10 +47,7 @@ class Integrator {
   /// Starts (or restarts) at (t, x). keep_step: continue with the step the controller last
   /// proposed (a restart at a kink, such as a thrust-curve node); otherwise start again from the
   /// initial step (a jump in the forces: ignition, burnout, a parachute opening).
-  /// kind: the stepper for this segment (the settings' stepper by default).
-  void initialize(System system, const State& x, double t, bool keep_step = false) {
-    initialize(system, x, t, keep_step, settings_.stepper);
-  }
+  /// kind: the stepper for this segment.
   void initialize(System system, const State& x, double t, bool keep_step, StepperKind kind) {
     kind_ = kind;
     system_ = system;

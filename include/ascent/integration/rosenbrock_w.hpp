@@ -31,9 +31,7 @@
 #include <cmath>
 #include <limits>
 
-#include <string>
-
-#include "ascent/math/types.hpp"
+#include "ascent/integration/step_control.hpp"
 
 namespace ascent {
 
@@ -138,9 +136,7 @@ class RosenbrockW34 {
         if (rejected > 0) dt_ = std::min(dt_, h);
         return rejected;
       }
-      ++rejected;
-      if (rejected > 200 || !(h > 1e-14 * std::max(1.0, std::abs(t0_))))
-        throw DomainError("ros34pw2: step size underflow at t = " + std::to_string(t0_) + " s");
+      require_step_possible("ros34pw2", ++rejected, 200, h, t0_);
       dt_ = h * std::max(kMinShrink, std::isfinite(e) ? kSafety * std::pow(e, -1.0 / 3.0) : 0.0);
       steps_since_jacobian_ = -1;
     }
@@ -253,8 +249,7 @@ class RosenbrockW34 {
       const double scale =
           settings_.absolute_tolerance +
           settings_.relative_tolerance * std::max(std::abs(x0_[i]), std::abs(x_new[i]));
-      const double r = std::abs(err[i]) / scale;
-      if (!(r <= worst)) worst = std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
+      worst = worse_error_ratio(worst, err[i], scale);
     }
     return worst;
   }
