@@ -258,11 +258,12 @@ class FlightRunner {
     }
   }
 
+  // An action changed the forces or the state discontinuously: the next segment starts again from
+  // the first step. NOTE: every such action calls this; the others (a thrust-curve node, a kink;
+  // an apogee or parachute trigger, which only schedules) let the step carry over.
+  void note_jump_in_forces() { only_kinks_since_last_segment_ = false; }
+
   void apply_time_event(const TimeEvent& e, double t, State& x) {
-    // NOTE: a node is a kink in the thrust, and a parachute trigger only schedules its opening:
-    // neither is a jump in the forces, after which the step would start again from the first one.
-    if (e.kind != Timed::node && e.kind != Timed::parachute_trigger)
-      only_kinks_since_last_segment_ = false;
     FlightMode& mode = model_.mode;
     switch (e.kind) {
       case Timed::ignition: {
@@ -270,6 +271,7 @@ class FlightRunner {
         u.burning = true;
         u.ignition_time_s = t;
         mode.power_on = true;
+        note_jump_in_forces();
         schedule(t + u.unit.burn_time(), Timed::burnout, e.index);
         for (double tau : u.unit.breakpoints()) schedule(t + tau, Timed::node, e.index);
         record(EventKind::ignition, u.unit.name(), t, x);
@@ -313,6 +315,7 @@ class FlightRunner {
       case Timed::parachute_deploy: {
         const auto& p = mission_.vehicle.parachutes[static_cast<std::size_t>(e.index)];
         mode.parachute_cd_area_m2 += p.cd_area_m2;
+        note_jump_in_forces();
         settled_under_parachute_ = false;
         steps_since_stiff_test_ = 0;
         record(EventKind::parachute_deployed, p.name, t, x);
@@ -320,6 +323,7 @@ class FlightRunner {
       }
       case Timed::steering:
         mode.steering_phase = e.index;
+        note_jump_in_forces();
         record(EventKind::steering_switch, std::to_string(e.index), t, x);
         break;
       case Timed::end:
@@ -334,6 +338,7 @@ class FlightRunner {
     if (!u.burning) return;
     u.burning = false;
     u.cutoff_time_s = t;
+    note_jump_in_forces();
     // Any pending burnout or node of this unit is void now (cut-off before its planned burnout).
     std::erase_if(time_events_, [&](const TimeEvent& e) {
       return (e.kind == Timed::burnout || e.kind == Timed::node) &&
@@ -371,6 +376,7 @@ class FlightRunner {
     if (!(x[6] - dm > 0.0))
       throw DomainError("jettisoning '" + what + "' would leave no mass: check the masses");
     x[6] -= dm;
+    note_jump_in_forces();
   }
 
   void jettison_fairing(double t, State& x) {
@@ -391,6 +397,7 @@ class FlightRunner {
 
   void lift_off(double t, const State& x) {
     model_.mode.lifted_off = true;
+    note_jump_in_forces();
     arm(Switch::liftoff, false);
     // NOTE: the vehicle has not moved on the pad; the state is set to exactly that, dropping the
     // integration error of the planet's rotation carried in ICP.
@@ -408,6 +415,7 @@ class FlightRunner {
 
   void leave_rail(double t, const State& x) {
     model_.mode.on_rail = false;
+    note_jump_in_forces();
     if (mission_.launch->rail_length_m > 0.0) {
       record(EventKind::rail_exit, "", t, x);
       result_.summary.rail_exit = result_.events.back().state;
@@ -601,7 +609,6 @@ class FlightRunner {
           StateEvent& fired = events_[static_cast<std::size_t>(first)];
           fired.sign = -fired.sign;
           if (handle_state_event(fired, t_first, xe)) {
-            if (!only_schedules(fired.kind)) only_kinks_since_last_segment_ = false;
             t = t_first;
             x = xe;
             x = current_after_action_;
@@ -692,11 +699,6 @@ class FlightRunner {
   }
 
   /// Returns true when the integration must restart at the event (mode or schedule changed).
-  // Events whose action schedules others but leaves the forces as they were.
-  static bool only_schedules(Switch kind) {
-    return kind == Switch::apogee || kind == Switch::parachute_height;
-  }
-
   bool handle_state_event(const StateEvent& e, double t, const State& x) {
     current_after_action_ = x;
     switch (e.kind) {
@@ -836,6 +838,7 @@ class FlightRunner {
         (trigger == SteeringTrigger::stage_separation && kind == EventKind::stage_separation);
     if (!starts) return;
     model_.mode.steering_phase = static_cast<int>(next);
+    note_jump_in_forces();
     record(EventKind::steering_switch, std::to_string(next), t, x);
   }
 
@@ -956,7 +959,8 @@ class FlightRunner {
   FlightResult result_;
   long next_output_index_ = 0;
   bool done_ = false;
-  /// True while every restart reason since the last segment began is a kink (a thrust-curve node).
+  /// True while no action since the last segment began has changed the forces or the state
+  /// discontinuously (see note_jump_in_forces).
   bool only_kinks_since_last_segment_ = false;
   static constexpr int kSteeringNode = -1;  ///< the index of a steering table's node event
   bool settled_under_parachute_ = false;
