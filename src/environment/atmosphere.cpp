@@ -66,6 +66,12 @@ constexpr std::array<double, kLayers> layer_constants(int which) {
 constexpr std::array<double, kLayers> kLayerExponent = layer_constants(0);    // 1
 constexpr std::array<double, kLayers> kLayerInvBaseT = layer_constants(1);    // 1/K
 constexpr std::array<double, kLayers> kLayerIsothermal = layer_constants(2);  // 1/m'
+// (g0 M0 / R* + L_b) R* / M0 per layer, so that (g0 M0 / R* + L_b) / T_M is this times ρ / p.
+constexpr std::array<double, kLayers> kLayerGradient = [] {
+  std::array<double, kLayers> c{};
+  for (int b = 0; b < kLayers; ++b) c[b] = (kHydrostatic + kLayerLapse[b]) * kRstar / kM0;
+  return c;
+}();
 
 // Pressure in layer b at geopotential height h (m'), given the layer base pressure (Pa): the
 // defining formula of eqs. 33a/33b as printed (it builds the base pressures).
@@ -327,12 +333,14 @@ AtmosphereState Us1976Atmosphere::at(double geometric_height_m) const {
                         : base_p * std::exp(kLayerExponent[b] * std::log(tm * kLayerInvBaseT[b]));
     s.density_kg_m3 = s.pressure_Pa * density_per_pressure;
     // dρ/dH = −ρ (g0 M0 / R* + L_b) / T_M from ρ = p M0 / (R* T_M) and hydrostatics (eq. 33's
-    // derivation), times dH/dz = (r0 / (r0 + z))²; zero below the model's floor.
-    const double dh_dz = kUs1976EarthRadius / (kUs1976EarthRadius + z);
+    // derivation), times dH/dz = (r0 / (r0 + z))² = (1 − H / r0)²; zero below the model's floor.
+    // NOTE: 1 / T_M is the density_per_pressure above times R*/M0, so this costs no division on
+    // the right-hand side's path.
+    const double dh_dz = 1.0 - h * (1.0 / kUs1976EarthRadius);
     s.density_gradient_kg_m4 =
         geometric_height_m < kLowestHeight_m
             ? 0.0
-            : -s.density_kg_m3 * (kHydrostatic + kLayerLapse[b]) / tm * dh_dz * dh_dz;
+            : -s.density_kg_m3 * kLayerGradient[b] * density_per_pressure * dh_dz * dh_dz;
     double ratio = 1.0;
     if (z > 80000.0) {
       const double x = (z - 80000.0) / 500.0;
