@@ -11,6 +11,11 @@ using namespace ascent;
 
 namespace {
 
+void set_tolerance_everywhere(IntegratorSettings& s, double tol) {
+  s.relative_tolerance = s.absolute_tolerance = tol;
+  s.parachute_relative_tolerance = s.parachute_absolute_tolerance = tol;
+}
+
 struct Case {
   const char* file;
   bool orbital;
@@ -22,7 +27,7 @@ void study(const std::string& dir, const Case& c) {
   MissionSettings ref_settings = base;
   ref_settings.integrator.stepper = StepperKind::dopri5;
   ref_settings.integrator.parachute_stepper = StepperKind::dopri5;
-  ref_settings.integrator.relative_tolerance = ref_settings.integrator.absolute_tolerance = 1e-13;
+  set_tolerance_everywhere(ref_settings.integrator, 1e-13);
   const FlightResult ref = simulate(ref_settings);
   std::printf("\n%s (reference: dopri5 at 1e-13, %ld evaluations)\n", c.file,
               ref.statistics.rhs_evaluations);
@@ -49,7 +54,7 @@ void study(const std::string& dir, const Case& c) {
       MissionSettings m = base;
       m.integrator.stepper = scheme.stepper;
       m.integrator.parachute_stepper = scheme.parachute_stepper;
-      m.integrator.relative_tolerance = m.integrator.absolute_tolerance = tol;
+      set_tolerance_everywhere(m.integrator, tol);
       const FlightResult r = simulate(m);
       const char* name = scheme.name;
       if (c.orbital) {
@@ -64,6 +69,19 @@ void study(const std::string& dir, const Case& c) {
                     (r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm());
       }
     }
+  }
+  if (c.orbital) return;
+  // The tolerance under parachutes alone, the default one elsewhere.
+  std::printf(
+      "\n| parachute tolerance | evaluations | apogee height error [m] | impact point error [m] "
+      "|\n|---|---|---|---|\n");
+  for (double tol : {1e-7, 1e-6, 1e-5, 1e-4}) {
+    MissionSettings m = base;
+    m.integrator.parachute_relative_tolerance = m.integrator.parachute_absolute_tolerance = tol;
+    const FlightResult r = simulate(m);
+    std::printf("| %.0e | %ld | %.3e | %.3e |\n", tol, r.statistics.rhs_evaluations,
+                r.summary.apogee->height_m - ref.summary.apogee->height_m,
+                (r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm());
   }
 }
 

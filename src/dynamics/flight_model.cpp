@@ -264,6 +264,44 @@ void FlightModel::cartesian_rhs(const State& x, State& dxdt, double t) const {
   dxdt = {v_icp.x(), v_icp.y(), v_icp.z(), a_icp.x(), a_icp.y(), a_icp.z(), -mass_flow};
 }
 
+void FlightModel::cartesian_jacobian(const State& x, double t,
+                                     Eigen::Matrix<double, 7, 7>& J) const {
+  J.setZero();
+  J.block<3, 3>(0, 3).setIdentity();
+  const Vec3 r_icp(x[0], x[1], x[2]), v_icp(x[3], x[4], x[5]);
+  const double m = x[6];
+  const double r = r_icp.norm();
+  if (r > 0.0 && !planet().is_flat()) {
+    // Central gravitation's gradient, μ/r³ (3 r̂ r̂ᵀ − I).
+    const Vec3 u = r_icp / r;
+    const double k = planet().gm_m3_s2 / (r * r * r);
+    J.block<3, 3>(3, 0) += k * (3.0 * u * u.transpose() - Mat3::Identity());
+  }
+  if (mode.on_rail) return;  // NOTE: the rail's constraint makes the forces' terms another matter
+  const Vec3 v_rel_icp = v_icp - omega_.cross(r_icp);
+  const ForceSample f = forces(t, r_icp, v_rel_icp);
+  J.block<3, 1>(3, 6) = -f.force_pcpf_N / (m * m);
+  const double V = f.airspeed_m_s;
+  if (!(V > 0.0 && f.drag_N > 0.0)) return;
+  // a_D = −c |u| u with c = ½ ρ (C_D S + (C_D S)_parachute) / m and u = v_air; ∂u/∂v = I and
+  // ∂u/∂r = −[ω×] (the wind's gradient left out); ρ varies with the geodetic height h, ∂h/∂r = up.
+  const double c = f.drag_N / (m * V * V);
+  const Vec3 u = f.v_air_pcpf_m_s;
+  const Mat3 dadu = -c * (V * Mat3::Identity() + u * u.transpose() / V);
+  J.block<3, 3>(3, 3) += dadu;
+  Mat3 omega_cross;
+  omega_cross << 0.0, -omega_.z(), omega_.y(), omega_.z(), 0.0, -omega_.x(), -omega_.y(),
+      omega_.x(), 0.0;
+  J.block<3, 3>(3, 0) -= dadu * omega_cross;
+  const double drho = f.air.density_gradient_kg_m4;
+  if (std::isfinite(drho) && f.air.density_kg_m3 > 0.0) {
+    Vec3 e, n, up;
+    enu_axes(f.local, e, n, up);
+    const Vec3 a_drag = -c * V * u;
+    J.block<3, 3>(3, 0) += (drho / f.air.density_kg_m3) * a_drag * up.transpose();
+  }
+}
+
 namespace {
 
 // Throws where the flight-path formulation is singular: speed v (m/s) and the cosines of the

@@ -1215,10 +1215,12 @@ void read_steering(Table& root, MissionSettings& m) {
 }
 
 void read_integration(Table& root, MissionSettings& m) {
-  std::optional<Table> t = root.table(
-      "integration", {"formulation", "stepper", "parachute_stepper", "relative_tolerance",
-                      "absolute_tolerance", "initial_step_s", "max_step_s", "fixed_step_s",
-                      "event_subdivisions", "event_max_check_s", "event_time_tolerance_s"});
+  std::optional<Table> t =
+      root.table("integration",
+                 {"formulation", "stepper", "parachute_stepper", "relative_tolerance",
+                  "absolute_tolerance", "parachute_relative_tolerance",
+                  "parachute_absolute_tolerance", "initial_step_s", "max_step_s", "fixed_step_s",
+                  "event_subdivisions", "event_max_check_s", "event_time_tolerance_s"});
   if (!t) return;
   IntegratorSettings& s = m.integrator;
   m.formulation = t->choice<Formulation>("formulation",
@@ -1239,6 +1241,10 @@ void read_integration(Table& root, MissionSettings& m) {
   s.parachute_stepper = t->choice<StepperKind>("parachute_stepper", steppers, "ros34pw2").first;
   s.relative_tolerance = t->number_or("relative_tolerance", s.relative_tolerance, kPositive);
   s.absolute_tolerance = t->number_or("absolute_tolerance", s.absolute_tolerance, kPositive);
+  s.parachute_relative_tolerance =
+      t->number_or("parachute_relative_tolerance", s.parachute_relative_tolerance, kPositive);
+  s.parachute_absolute_tolerance =
+      t->number_or("parachute_absolute_tolerance", s.parachute_absolute_tolerance, kPositive);
   s.initial_step_s = t->number_or("initial_step_s", s.initial_step_s, kPositive);
   s.max_step_s = t->number_or("max_step_s", s.max_step_s, kPositive);
   s.fixed_step_s = t->number_or("fixed_step_s", s.fixed_step_s, kPositive);

@@ -58,6 +58,10 @@ struct CartesianSystem {
     ++*evaluations;
     model->cartesian_rhs(x, dxdt, t);
   }
+  void jacobian(const State& x, double t, Eigen::Matrix<double, 7, 7>& J) const {
+    ++*evaluations;  // NOTE: about one force evaluation
+    model->cartesian_jacobian(x, t, J);
+  }
 };
 
 struct FlightPathSystem {
@@ -318,6 +322,7 @@ class FlightRunner {
         note_jump_in_forces();
         settled_under_parachute_ = false;
         steps_since_stiff_test_ = 0;
+        use_parachute_tolerances();
         record(EventKind::parachute_deployed, p.name, t, x);
         break;
       }
@@ -421,6 +426,13 @@ class FlightRunner {
       result_.summary.rail_exit = result_.events.back().state;
     }
     on_free_flight();
+  }
+
+  // NOTE: from the first opening on, for the rest of the flight (a parachute is never released).
+  void use_parachute_tolerances() {
+    const IntegratorSettings& s = mission_.integrator;
+    cartesian_.set_tolerances(s.parachute_absolute_tolerance, s.parachute_relative_tolerance);
+    flight_path_.set_tolerances(s.parachute_absolute_tolerance, s.parachute_relative_tolerance);
   }
 
   // ---- switching functions ----------------------------------------------------------------

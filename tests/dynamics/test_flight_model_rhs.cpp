@@ -150,3 +150,41 @@ TEST(FlightModelRhs, ForcesBuiltInInertialAxesEqualThoseBuiltInPcpf) {
     }
   }
 }
+
+TEST(FlightModelRhs, JacobianEstimateMatchesDifferencesOfTheRightHandSide) {
+  // Calisto under its main parachute with a Mach-independent C_D, so that every term the estimate
+  // keeps is the whole derivative: the velocity rows exactly, the drag's ∂a/∂v, ∂a/∂r through the
+  // density and the rotating air, ∂a/∂m, and the central part of gravitation's gradient.
+  MissionSettings m = test_missions::calisto();
+  m.vehicle.stages[0].aerodynamics.cd_power_off = LinearTable({0.0}, {0.45});
+  FlightModel model(m);
+  model.mode.on_rail = false;
+  model.mode.lifted_off = true;
+  model.mode.parachute_cd_area_m2 = 10.0;
+  const Geodesy& geo = model.geodesy();
+  for (double h : {1500.0, 4000.0}) {
+    const double t = 170.0;
+    const Vec3 r = geo.to_pcpf({0.5758, -1.867, h});
+    const State x = model.from_relative(t, {r, Vec3(2.0, -1.0, -5.5)}, 17.5);
+    Eigen::Matrix<double, 7, 7> J;
+    model.cartesian_jacobian(x, t, J);
+    // Central differences: steps of 1 m, 1 mm/s and 1 g; their truncation error is below 1e-9
+    // of each column.
+    const std::array<double, 7> step = {1.0, 1.0, 1.0, 1e-3, 1e-3, 1e-3, 1e-3};
+    for (int j = 0; j < 7; ++j) {
+      State xp = x, xm = x, fp{}, fm{};
+      xp[j] += step[j];
+      xm[j] -= step[j];
+      model.cartesian_rhs(xp, fp, t);
+      model.cartesian_rhs(xm, fm, t);
+      for (int i = 0; i < 7; ++i) {
+        const double difference = (fp[i] - fm[i]) / (2.0 * step[j]);
+        // NOTE: what the estimate leaves out of ∂a/∂r is gravitation's zonal gradient, about
+        // 3 J2 (R/r)² μ/r³ ≈ 5e-9 s⁻²; the drag's ∂a/∂v is about 0.4 s⁻¹ here.
+        const double tolerance = j < 3 ? 1e-8 : 1e-6 * std::max(1.0, std::abs(difference));
+        EXPECT_NEAR(J(i, j), difference, tolerance) << "h " << h << " row " << i << " col " << j;
+      }
+    }
+    EXPECT_GT(-J(5, 5), 0.1);  // the stiff term is there
+  }
+}

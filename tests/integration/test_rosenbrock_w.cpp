@@ -78,6 +78,43 @@ TEST(RosenbrockW, StiffProtheroRobinsonByAccuracyAlone) {
   }
 }
 
+// With the system's own Jacobian, W is that of every step's start and costs no evaluation of f:
+// 4 per accepted step (3 stages and the end point) and 3 per rejected one, one Jacobian per
+// accepted step (a retry keeps it: it is already of the step's start); and the accuracy on
+// Prothero–Robinson is that of the difference-quotient W.
+TEST(RosenbrockW, UsesTheSystemsOwnJacobianAtEveryStep) {
+  struct StiffWithJacobian {
+    long* evaluations;
+    long* jacobians;
+    void operator()(const std::array<double, 1>& y, std::array<double, 1>& dy, double t) const {
+      ++*evaluations;
+      dy[0] = -1e6 * (y[0] - std::cos(t)) - std::sin(t);
+    }
+    void jacobian(const std::array<double, 1>&, double, Eigen::Matrix<double, 1, 1>& J) const {
+      ++*jacobians;
+      J(0, 0) = -1e6;
+    }
+  };
+  RosenbrockW34<1>::Settings s;
+  s.absolute_tolerance = s.relative_tolerance = 1e-8;
+  RosenbrockW34<1> stepper(s);
+  long evaluations = 0, jacobians = 0;
+  StiffWithJacobian f{&evaluations, &jacobians};
+  stepper.initialize(f, {1.0}, 0.0, 1e-3);
+  long steps = 0, rejected = 0;
+  double worst = 0.0;
+  while (stepper.current_time() < 10.0) {
+    rejected += stepper.do_step(f, 10.0);
+    ++steps;
+    worst =
+        std::max(worst, std::abs(stepper.current_state()[0] - std::cos(stepper.current_time())));
+  }
+  EXPECT_EQ(evaluations, 1 + 4 * steps + 3 * rejected);
+  EXPECT_EQ(jacobians, steps);
+  EXPECT_LT(worst, 30.0 * 1e-8);
+  EXPECT_LT(steps, 200);
+}
+
 // The cubic Hermite interpolant is exact at the ends and O(h⁴) inside, like the step itself: on
 // y' = y the error at mid-step falls 16-fold when h halves.
 TEST(RosenbrockW, DenseOutputIsFourthOrderInsideAStep) {

@@ -305,6 +305,8 @@ TEST_F(MissionFile, DefaultsOfAMinimalMission) {
   EXPECT_EQ(m.integrator.parachute_stepper, d.integrator.parachute_stepper);
   EXPECT_EQ(m.integrator.relative_tolerance, d.integrator.relative_tolerance);
   EXPECT_EQ(m.integrator.absolute_tolerance, d.integrator.absolute_tolerance);
+  EXPECT_EQ(m.integrator.parachute_relative_tolerance, d.integrator.parachute_relative_tolerance);
+  EXPECT_EQ(m.integrator.parachute_absolute_tolerance, d.integrator.parachute_absolute_tolerance);
   EXPECT_EQ(m.integrator.initial_step_s, d.integrator.initial_step_s);
   EXPECT_EQ(m.integrator.max_step_s, d.integrator.max_step_s);
   EXPECT_EQ(m.integrator.fixed_step_s, d.integrator.fixed_step_s);
@@ -674,6 +676,8 @@ stepper = "rkf78"
 parachute_stepper = "dopri5"
 relative_tolerance = 1e-11
 absolute_tolerance = 1e-8
+parachute_relative_tolerance = 1e-6
+parachute_absolute_tolerance = 1e-4
 initial_step_s = 0.01
 max_step_s = 5.0
 fixed_step_s = 0.02
@@ -702,6 +706,8 @@ record_trajectory = false
   EXPECT_EQ(m.integrator.parachute_stepper, StepperKind::dopri5);
   EXPECT_EQ(m.integrator.relative_tolerance, 1e-11);
   EXPECT_EQ(m.integrator.absolute_tolerance, 1e-8);
+  EXPECT_EQ(m.integrator.parachute_relative_tolerance, 1e-6);
+  EXPECT_EQ(m.integrator.parachute_absolute_tolerance, 1e-4);
   EXPECT_EQ(m.integrator.initial_step_s, 0.01);
   EXPECT_EQ(m.integrator.max_step_s, 5.0);
   EXPECT_EQ(m.integrator.fixed_step_s, 0.02);

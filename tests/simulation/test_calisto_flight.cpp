@@ -21,26 +21,59 @@ TEST(CalistoFlight, FliesToApogeeAndLands) {
   ASSERT_TRUE(r.summary.impact.has_value());
 }
 
+namespace {
+
+void set_tolerances_everywhere(IntegratorSettings& s, double tolerance) {
+  s.relative_tolerance = s.absolute_tolerance = tolerance;
+  s.parachute_relative_tolerance = s.parachute_absolute_tolerance = tolerance;
+}
+
+// Both flights reach the same apogee bit for bit, and a lands within 1 cm of the reference.
+void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResult& b,
+                                         const FlightResult& reference) {
+  ASSERT_TRUE(a.summary.impact && b.summary.impact && reference.summary.impact);
+  EXPECT_EQ(a.summary.apogee->time_s, b.summary.apogee->time_s);
+  EXPECT_EQ(a.summary.apogee->height_m, b.summary.apogee->height_m);
+  EXPECT_LT((a.summary.impact->r_pcpf_m - reference.summary.impact->r_pcpf_m).norm(), 0.01);
+}
+
+}  // namespace
+
 // Under a parachute the flight switches to ROS34PW2 once the descent has settled (the settled
 // descent is stiff: DOPRI5's step is held near 3.3 V_t/(2g) by stability). Against an all-DOPRI5
 // flight at 1e-11 (itself within 4e-6 m of the 1e-13 reference, docs/performance.md), the default
-// flight lands within 1 cm, 1 cm / 5.2 m/s in time: the default tolerance's own error, 1.3 mm, with
-// room for other step sequences (the accuracy-for-cost criterion is 1 m). Far fewer evaluations,
-// and the ascent is the same flight bit for bit.
+// flight lands within 1 cm, 1 cm / 5.2 m/s in time: the default tolerances' own error, 1.6 mm,
+// with room for other step sequences (the accuracy-for-cost criterion is 1 m). Far fewer
+// evaluations, and the ascent is the same flight bit for bit.
 TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings explicit_only = m;
   explicit_only.integrator.parachute_stepper = explicit_only.integrator.stepper;
   MissionSettings reference = explicit_only;
-  reference.integrator.relative_tolerance = reference.integrator.absolute_tolerance = 1e-11;
+  set_tolerances_everywhere(reference.integrator, 1e-11);
   const FlightResult r = simulate(m), e = simulate(explicit_only), ref = simulate(reference);
-  ASSERT_TRUE(r.summary.impact && e.summary.impact && ref.summary.impact);
-  EXPECT_EQ(r.summary.apogee->time_s, e.summary.apogee->time_s);
-  EXPECT_EQ(r.summary.apogee->height_m, e.summary.apogee->height_m);
-  EXPECT_LT((r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm(), 0.01);
+  expect_same_ascent_and_landing_near(r, e, ref);
+  ASSERT_TRUE(r.summary.impact && ref.summary.impact);
   EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.01 / 5.2);
   // The settled terminal speed, set by the density at the ground, which 1 cm of height moves by
   // 1e-6 relative.
   EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-4);
   EXPECT_LT(r.statistics.rhs_evaluations, 0.7 * e.statistics.rhs_evaluations);
+}
+
+// The parachute tolerances (default 1e-5) take over at the first opening, after apogee here: the
+// ascent is the same flight bit for bit as with 1e-7 throughout, the impact point stays within
+// 1 cm of the 1e-11 reference (1.6 mm measured against 1.3 mm; docs/performance.md) and the flight
+// needs fewer evaluations (842 against 1142 measured).
+TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
+  const MissionSettings m = test_missions::calisto();
+  MissionSettings tight = m;
+  tight.integrator.parachute_relative_tolerance = m.integrator.relative_tolerance;
+  tight.integrator.parachute_absolute_tolerance = m.integrator.absolute_tolerance;
+  MissionSettings reference = m;
+  set_tolerances_everywhere(reference.integrator, 1e-11);
+  const FlightResult r = simulate(m), t = simulate(tight), ref = simulate(reference);
+  expect_same_ascent_and_landing_near(r, t, ref);
+  expect_same_ascent_and_landing_near(t, r, ref);
+  EXPECT_LT(r.statistics.rhs_evaluations, 0.85 * t.statistics.rhs_evaluations);
 }

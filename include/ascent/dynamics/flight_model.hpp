@@ -105,6 +105,14 @@ class FlightModel {
   /// Cartesian ICP right-hand side (odeint signature): x = (r_icp in m, v_icp in m/s, m in kg),
   /// dxdt in m/s, m/s², kg/s, t in s.
   void cartesian_rhs(const State& x, State& dxdt, double t) const;
+  /// An approximation of ∂f/∂x of cartesian_rhs at (x, t), for the W of a Rosenbrock-W stepper:
+  /// the exact velocity rows, and the drag's and central gravitation's terms of the acceleration
+  /// rows (in s⁻², s⁻¹ and m s⁻² kg⁻¹). Left out: ∂C_D/∂Mach, lift, side force and thrust
+  /// (directions and magnitudes), the wind's gradient and the zonal terms, which are not stiff.
+  /// Costs about one force evaluation. NOTE: under a parachute the drag's ∂a/∂v is the stiff
+  /// term (eigenvalue −2D/(mV) along the air-relative velocity); a W-method keeps its order with
+  /// any W, so what is left out only changes how well the other modes are damped.
+  void cartesian_jacobian(const State& x, double t, Eigen::Matrix<double, 7, 7>& J) const;
   /// Flight-path right-hand side (odeint signature): x = (r in m, l, δ in rad, v in m/s, A, φ in
   /// rad, m in kg), dxdt per second, t in s. Throws DomainError where singular.
   void flight_path_rhs(const State& x, State& dxdt, double t) const;

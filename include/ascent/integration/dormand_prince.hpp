@@ -37,6 +37,12 @@ class DormandPrince5 {
 
   explicit DormandPrince5(const Settings& s) : settings_(s) {}
 
+  /// Changes the error tolerances from the next step on.
+  void set_tolerances(double absolute, double relative) {
+    settings_.absolute_tolerance = absolute;
+    settings_.relative_tolerance = relative;
+  }
+
   /// Starts at (t, x) with a first step dt; evaluates f(t, x).
   template <class System>
   void initialize(System& system, const Vector& x, double t, double dt) {

@@ -38,7 +38,8 @@ class Integrator {
                                                                 s.relative_tolerance, 1.0, 1.0)),
         rosenbrock_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
         kind_(s.stepper) {
-    if (!(s.relative_tolerance > 0.0 && s.absolute_tolerance >= 0.0))
+    if (!(s.relative_tolerance > 0.0 && s.absolute_tolerance >= 0.0 &&
+          s.parachute_relative_tolerance > 0.0 && s.parachute_absolute_tolerance >= 0.0))
       throw DomainError("integrator tolerances must be > 0");
     if (!(s.initial_step_s >= 0.0 && s.max_step_s > 0.0 && s.fixed_step_s > 0.0))
       throw DomainError("integrator step sizes must be > 0 s (initial step: >= 0 s)");
@@ -60,6 +61,14 @@ class Integrator {
     dt_ = std::min(dt_, settings_.max_step_s);
     if (kind_ == StepperKind::dopri5) dopri5_.initialize(system_, x, t, dt_);
     if (kind_ == StepperKind::ros34pw2) rosenbrock_.initialize(system_, x, t, dt_);
+  }
+
+  /// Changes the error tolerances of the adaptive steppers from the next step on.
+  void set_tolerances(double absolute, double relative) {
+    dopri5_.set_tolerances(absolute, relative);
+    rosenbrock_.set_tolerances(absolute, relative);
+    controlled78_ =
+        Controlled78(typename Controlled78::error_checker_type(absolute, relative, 1.0, 1.0));
   }
 
   /// One step, ending at most at t_limit (> current time). Afterwards the interval

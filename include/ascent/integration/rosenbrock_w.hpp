@@ -95,6 +95,12 @@ class RosenbrockW34 {
 
   explicit RosenbrockW34(const Settings& s) : settings_(s) {}
 
+  /// Changes the error tolerances from the next step on.
+  void set_tolerances(double absolute, double relative) {
+    settings_.absolute_tolerance = absolute;
+    settings_.relative_tolerance = relative;
+  }
+
   /// Starts at (t, x) with a first step dt; evaluates f(t, x).
   template <class System>
   void initialize(System& system, const Vector& x, double t, double dt) {
@@ -115,7 +121,7 @@ class RosenbrockW34 {
     f0_ = f1_;
     int rejected = 0;
     for (;;) {
-      if (steps_since_jacobian_ < 0 || steps_since_jacobian_ >= settings_.jacobian_refresh_steps)
+      if (steps_since_jacobian_ < 0 || steps_since_jacobian_ >= refresh_steps<System>())
         form_jacobian(system);
       const double remaining = t_limit - t0_;
       const bool landing = dt_ >= remaining;
@@ -138,7 +144,8 @@ class RosenbrockW34 {
       }
       require_step_possible("ros34pw2", ++rejected, 200, h, t0_);
       dt_ = h * std::max(kMinShrink, std::isfinite(e) ? kSafety * std::pow(e, -1.0 / 3.0) : 0.0);
-      steps_since_jacobian_ = -1;
+      // NOTE: a W of the step's start is formed again only where it was an older one.
+      if (!has_own_jacobian<System>) steps_since_jacobian_ = -1;
     }
   }
 
@@ -193,9 +200,29 @@ class RosenbrockW34 {
 
   static Eigen::Index ix(std::size_t i) { return static_cast<Eigen::Index>(i); }
 
-  // W = ∂f/∂x by forward differences around (t₀, x₀), reusing f₀.
+  // NOTE: W formed by differences costs N evaluations, so it is kept for several steps; a
+  // system's own approximation costs about one, and a W of the step's start keeps the error
+  // estimate honest (Calisto's drogue descent: 10 s steps with it, 4 s and every other step
+  // rejected with a W 8 steps old).
+  template <class System>
+  static constexpr bool has_own_jacobian = requires(System& s, const Vector& x, double t,
+                                                    Matrix& w) {
+    s.jacobian(x, t, w);
+  };
+  template <class System>
+  int refresh_steps() const {
+    return has_own_jacobian<System> ? 1 : settings_.jacobian_refresh_steps;
+  }
+
+  // W = ∂f/∂x: the system's own approximation where it has one, else forward differences around
+  // (t₀, x₀), reusing f₀.
   template <class System>
   void form_jacobian(System& system) {
+    if constexpr (has_own_jacobian<System>) {
+      system.jacobian(x0_, t0_, W_);
+      steps_since_jacobian_ = 0;
+      return;
+    }
     Vector xp = x0_, fp;
     for (std::size_t j = 0; j < N; ++j) {
       // NOTE: √ε relative increments balance truncation against round-off.

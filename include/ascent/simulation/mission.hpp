@@ -56,12 +56,18 @@ struct IntegratorSettings {
   /// near 3.3/λ whatever the tolerance; the L-stable ROS34PW2 steps by accuracy alone
   /// (docs/performance.md).
   StepperKind parachute_stepper = StepperKind::ros34pw2;
-  /// NOTE: 1e-7 is the loosest tolerance that keeps Calisto's apogee within 1 cm and its impact
-  /// point within 1 m of a 1e-13 reference (measured: 4.0 mm and 0.4 mm) and the launcher's
-  /// semi-major axis within 10 m (0.2 m); 1e-6 puts Calisto's apogee 14 cm off
-  /// (docs/performance.md).
+  /// NOTE: 1e-7 is the loosest tolerance that keeps Calisto's apogee within 1 cm of a 1e-13
+  /// reference (measured: 5.2 mm; 1.5 cm at 1e-6) and the launcher's semi-major axis within 10 m
+  /// (0.4 m) (docs/performance.md).
   double relative_tolerance = 1e-7;
   double absolute_tolerance = 1e-7;  ///< on metres, m/s and kg alike
+  /// The tolerances from the first parachute's opening on, whatever the stepper.
+  /// NOTE: the impact point is asked to within 1 m, the apogee to within 1 cm; under a parachute
+  /// 1e-5 keeps Calisto's impact point within 1.7 mm and the VSB-30's within 0.21 m (as at 1e-7
+  /// everywhere: their ascent's error dominates) for a quarter fewer evaluations of Calisto's
+  /// whole flight (docs/performance.md).
+  double parachute_relative_tolerance = 1e-5;
+  double parachute_absolute_tolerance = 1e-5;  ///< on metres, m/s and kg alike
   /// The first step after a start or a jump in the forces; 0: chosen from the state and its
   /// derivatives (Hairer, Nørsett & Wanner's starting-step algorithm).
   double initial_step_s = 0.0;
