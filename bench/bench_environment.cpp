@@ -24,6 +24,16 @@ void atmosphere(benchmark::State& state, Model model) {
   }
 }
 
+// Above 86 km, where US 1976 integrates its species' diffusion (tabulated at first use).
+template <class Model>
+void atmosphere_upper(benchmark::State& state, Model model) {
+  double h = 86e3;
+  for (auto _ : state) {
+    h = h > 990e3 ? 86e3 : h + 1370.0;
+    benchmark::DoNotOptimize(model.at(h));
+  }
+}
+
 void gravitation(benchmark::State& state, Planet planet, GravitationKind kind) {
   const Gravitation g(planet, kind);
   Vec3 r(6.4e6, 1e5, 2e6);
@@ -81,6 +91,7 @@ void drag_curve(benchmark::State& state) {
 
 BENCHMARK_CAPTURE(atmosphere, us76, Us1976Atmosphere{});
 BENCHMARK_CAPTURE(atmosphere_latency, us76, Us1976Atmosphere{});
+BENCHMARK_CAPTURE(atmosphere_upper, us76, Us1976Atmosphere{});
 BENCHMARK_CAPTURE(atmosphere, exponential, ExponentialAtmosphere{});
 BENCHMARK_CAPTURE(atmosphere, vacuum, VacuumAtmosphere{});
 BENCHMARK_CAPTURE(gravitation, uniform_flat, flat_earth(), GravitationKind::uniform);

@@ -51,6 +51,37 @@ void rhs_flight_path(benchmark::State& state) {
 }
 BENCHMARK(rhs_flight_path);
 
+// The orbital launcher's right-hand side where its evaluations are spent: the first stage burning
+// at 20 km (Arg 0), and the coast of the third stage above 86 km before its ignition (Arg 1).
+void rhs_cartesian_launcher(benchmark::State& state) {
+  FlightModel model(io::read_mission(std::string(ASCENT_EXAMPLES_DIR) + "/orbital_launcher.toml"));
+  model.mode.on_rail = false;
+  model.mode.lifted_off = true;
+  const bool coast = state.range(0) == 1;
+  const double t = coast ? 300.0 : 40.0;
+  for (UnitRuntime& u : model.units) u.ignition_time_s = 0.0;
+  if (coast) {
+    model.mode.stage = 2;
+    model.mode.fairing_attached = false;
+  } else {
+    model.mode.power_on = true;
+    model.units[0].burning = true;
+  }
+  model.mode.steering_phase = 2;
+  const Geodesy& geo = model.geodesy();
+  const Vec3 r = geo.to_pcpf({-0.04, -0.78, coast ? 300e3 : 20e3});
+  Vec3 e, n, up;
+  model.enu_axes(LocalVertical::of({-0.04, -0.78, coast ? 300e3 : 20e3}), e, n, up);
+  const Vec3 v = coast ? Vec3(6500.0 * e + 50.0 * up) : Vec3(600.0 * e + 700.0 * up);
+  State x = model.from_relative(t, {r, v}, coast ? 1500.0 : 40000.0), dx;
+  for (auto _ : state) {
+    x[0] += 1e-3;
+    model.cartesian_rhs(x, dx, t);
+    benchmark::DoNotOptimize(dx);
+  }
+}
+BENCHMARK(rhs_cartesian_launcher)->Arg(0)->Arg(1);
+
 void report(benchmark::State& state, const FlightResult& r) {
   state.counters["steps"] = static_cast<double>(r.statistics.steps);
   state.counters["rhs_evals"] = static_cast<double>(r.statistics.rhs_evaluations);

@@ -1535,8 +1535,10 @@ MissionSettings read_document(const Source& source, const toml::table& document,
   read_output(root, m);
   if (has_dispersions) {
     (void)root.get("dispersions");
-    std::vector<Dispersion> d = read_dispersions(source, *dispersion_node->as_table());
-    if (dispersions != nullptr) *dispersions = std::move(d);
+    // NOTE: a sample's read (no `dispersions` wanted) changes only the parameters' values, never
+    // this table, which the nominal read has checked: a tenth of a Calisto sample's read.
+    if (dispersions != nullptr)
+      *dispersions = read_dispersions(source, *dispersion_node->as_table());
   }
   root.finish("");
   return m;

@@ -516,6 +516,17 @@ class FlightRunner {
            p.f.air.density_kg_m3 * p.f.v_air_pcpf_m_s.dot(a_air);
   }
 
+  // Whether the maximum of q inside a sample interval of length h that ends at b (q̇(b) = q_dot_b
+  // < 0) may lie above the largest q recorded.
+  // NOTE: where q is concave between its maximum and b (as it is about a maximum, over the steps
+  // the tolerances allow) the maximum lies below the tangent at b, q(b) + |q̇(b)| h; the factor 2
+  // is a margin for what is not. Under a parachute q sits near m g/(C_D S) with q̇ ≈ 0 and its sign
+  // changes with the integration noise: each would otherwise be located to 1e-10 s (Calisto: 14
+  // locations, 40% of the flight's force evaluations) and then dropped.
+  bool may_exceed_recorded_q(const PointData& at_b, double q_dot_b, double h) const {
+    return at_b.f.dynamic_pressure_Pa + 2.0 * std::abs(q_dot_b) * h > largest_recorded_q_Pa_;
+  }
+
   double insertion_function(const State& x) const {
     const Vec3 r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
     const double mu = mission_.planet.gm_m3_s2, rn = r.norm();
@@ -602,6 +613,11 @@ class FlightRunner {
             const int sb = sign_of(g_at_b_[i]);
             if (sb == 0 || e.sign == 0 || sb == e.sign) continue;
             if (e.direction != 0 && sb != e.direction) continue;
+            if (e.kind == Switch::max_q &&
+                !may_exceed_recorded_q(point(b, xb), g_at_b_[i], b - a)) {
+              e.sign = sb;  // consumed: not a maximum worth locating
+              continue;
+            }
             const double te = locate(integ, e, a, b, to_cart);
             if (first < 0 || te < t_first) {
               first = static_cast<int>(i);

@@ -55,9 +55,10 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   expect_same_ascent_and_landing_near(r, e, ref);
   ASSERT_TRUE(r.summary.impact && ref.summary.impact);
   EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.01 / 5.2);
-  // The settled terminal speed, set by the density at the ground, which 1 cm of height moves by
-  // 1e-6 relative.
-  EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-4);
+  // The settled terminal speed: the parachute tolerance (1e-5 on ICP velocity components near
+  // 400 m/s) allows 4e-3 m/s per step, which the descent's relaxation at 4 /s damps (2.2e-4 m/s
+  // measured with 30 s steps).
+  EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-3);
   EXPECT_LT(r.statistics.rhs_evaluations, 0.7 * e.statistics.rhs_evaluations);
 }
 

@@ -71,7 +71,12 @@ struct IntegratorSettings {
   /// The first step after a start or a jump in the forces; 0: chosen from the state and its
   /// derivatives (Hairer, Nørsett & Wanner's starting-step algorithm).
   double initial_step_s = 0.0;
-  double max_step_s = 10.0;
+  /// NOTE: events are still sampled every event_max_check_s within a long step, and every
+  /// discontinuity in time is landed on, so this only caps what the error control allows: at 30 s
+  /// (against 10 s) Calisto needs 762 evaluations instead of 842, the VSB-30 1560 instead of 1763
+  /// and the launcher 738 instead of 822, with the same errors to within 0.1 mm, 1 mm and 2 mm
+  /// (docs/performance.md).
+  double max_step_s = 30.0;
   double fixed_step_s = 0.01;  ///< rk4 only
   /// Sub-intervals per step in which every switching function is sampled, so that an event that
   /// starts and ends inside one step is still seen; steps longer than event_max_check_s are cut
@@ -80,7 +85,7 @@ struct IntegratorSettings {
   /// Every switching function is sampled at least this often (Orekit's maxCheck): a crossing there
   /// and back within a shorter time may be missed.
   /// NOTE: a time, not a count per step, because the steps range from milliseconds (ignition) to
-  /// 10 s (under a parachute); 2 s keeps the short-event guarantee where it matters at a fraction
+  /// 30 s (under a parachute); 2 s keeps the short-event guarantee where it matters at a fraction
   /// of the cost of sampling every step twice.
   double event_max_check_s = 2.0;
   double event_time_tolerance_s = 1e-10;
