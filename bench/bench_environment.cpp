@@ -15,21 +15,13 @@ using namespace ascent;
 
 namespace {
 
+// Heights swept from `low` to `high` (m) in steps that do not divide the layers evenly. Above
+// 86 km US 1976 interpolates its species' diffusion, tabulated at first use.
 template <class Model>
-void atmosphere(benchmark::State& state, Model model) {
-  double h = 0.0;
+void atmosphere(benchmark::State& state, Model model, double low, double high, double step) {
+  double h = low;
   for (auto _ : state) {
-    h = h > 90e3 ? 0.0 : h + 137.0;
-    benchmark::DoNotOptimize(model.at(h));
-  }
-}
-
-// Above 86 km, where US 1976 integrates its species' diffusion (tabulated at first use).
-template <class Model>
-void atmosphere_upper(benchmark::State& state, Model model) {
-  double h = 86e3;
-  for (auto _ : state) {
-    h = h > 990e3 ? 86e3 : h + 1370.0;
+    h = h > high ? low : h + step;
     benchmark::DoNotOptimize(model.at(h));
   }
 }
@@ -89,11 +81,11 @@ void drag_curve(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(atmosphere, us76, Us1976Atmosphere{});
+BENCHMARK_CAPTURE(atmosphere, us76, Us1976Atmosphere{}, 0.0, 90e3, 137.0);
 BENCHMARK_CAPTURE(atmosphere_latency, us76, Us1976Atmosphere{});
-BENCHMARK_CAPTURE(atmosphere_upper, us76, Us1976Atmosphere{});
-BENCHMARK_CAPTURE(atmosphere, exponential, ExponentialAtmosphere{});
-BENCHMARK_CAPTURE(atmosphere, vacuum, VacuumAtmosphere{});
+BENCHMARK_CAPTURE(atmosphere, us76_above_86km, Us1976Atmosphere{}, 86e3, 990e3, 1370.0);
+BENCHMARK_CAPTURE(atmosphere, exponential, ExponentialAtmosphere{}, 0.0, 90e3, 137.0);
+BENCHMARK_CAPTURE(atmosphere, vacuum, VacuumAtmosphere{}, 0.0, 90e3, 137.0);
 BENCHMARK_CAPTURE(gravitation, uniform_flat, flat_earth(), GravitationKind::uniform);
 BENCHMARK_CAPTURE(gravitation, inverse_square, earth_wgs84(), GravitationKind::inverse_square);
 BENCHMARK_CAPTURE(gravitation, zonal_j2, earth_wgs84(), GravitationKind::zonal);
