@@ -231,7 +231,8 @@ double FlightModel::rail_acceleration(double t, const State& x) const {
       .dot(rail_direction_pcpf_);
 }
 
-void FlightModel::cartesian_rhs(const State& x, State& dxdt, double t) const {
+void FlightModel::cartesian_rhs(const State& x, State& dxdt, double t,
+                                ForceSample* forces_out) const {
   const Vec3 r_icp(x[0], x[1], x[2]), v_icp(x[3], x[4], x[5]);
   const double m = x[6];
   Vec3 a_icp;
@@ -255,11 +256,12 @@ void FlightModel::cartesian_rhs(const State& x, State& dxdt, double t) const {
     // is fixed in PCPF, hence the PCPF path above; a flat planet does not rotate (ICP = PCPF).
     // Gravitation is evaluated first: independent of the forces, its square root and division
     // then overlap with theirs.
-    const Vec3 v_rel_icp = v_icp - omega_.cross(r_icp);
+    const Vec3 v_rel_icp = relative_velocity_icp(x);
     const Vec3 g_icp = gravitation_.acceleration(r_icp);
     const ForceSample f = forces(t, r_icp, v_rel_icp);
     a_icp = f.force_pcpf_N / m + g_icp;
     mass_flow = f.mass_flow_kg_s;
+    if (forces_out) *forces_out = f;
   }
   dxdt = {v_icp.x(), v_icp.y(), v_icp.z(), a_icp.x(), a_icp.y(), a_icp.z(), -mass_flow};
 }
@@ -278,8 +280,7 @@ void FlightModel::cartesian_jacobian(const State& x, double t,
     J.block<3, 3>(3, 0) += k * (3.0 * u * u.transpose() - Mat3::Identity());
   }
   if (mode.on_rail) return;  // NOTE: the rail's constraint makes the forces' terms another matter
-  const Vec3 v_rel_icp = v_icp - omega_.cross(r_icp);
-  const ForceSample f = forces(t, r_icp, v_rel_icp);
+  const ForceSample f = forces(t, r_icp, relative_velocity_icp(x));
   J.block<3, 1>(3, 6) = -f.force_pcpf_N / (m * m);
   const double V = f.airspeed_m_s;
   if (!(V > 0.0 && f.drag_N > 0.0)) return;

@@ -51,12 +51,34 @@ const char* to_string(EventKind kind) {
 
 namespace {
 
+// The forces of the last evaluation at a step's end point, kept for the switching functions there.
+struct StepEndForces {
+  double t = std::numeric_limits<double>::quiet_NaN();
+  State x{};
+  ForceSample f;  ///< in ICP axes (off the rail only)
+};
+
 struct CartesianSystem {
   const FlightModel* model = nullptr;
   long* evaluations = nullptr;
+  StepEndForces* step_end_forces = nullptr;
   void operator()(const State& x, State& dxdt, double t) const {
     ++*evaluations;
     model->cartesian_rhs(x, dxdt, t);
+  }
+  // NOTE: the events are looked at every step's end; their switching functions need the forces
+  // there, which this evaluation has just built (Calisto: a third of the flight's force
+  // evaluations outside the right-hand side).
+  void step_end(const State& x, State& dxdt, double t) const {
+    ++*evaluations;
+    if (model->mode.on_rail) {
+      step_end_forces->t = std::numeric_limits<double>::quiet_NaN();
+      model->cartesian_rhs(x, dxdt, t);
+      return;
+    }
+    model->cartesian_rhs(x, dxdt, t, &step_end_forces->f);
+    step_end_forces->t = t;
+    step_end_forces->x = x;
   }
   void jacobian(const State& x, double t, Eigen::Matrix<double, 7, 7>& J) const {
     ++*evaluations;  // NOTE: about one force evaluation
@@ -470,10 +492,15 @@ class FlightRunner {
     }
   }
 
+  // NOTE: off the rail the position, the Earth-relative velocity and the forces are in ICP axes,
+  // built as the right-hand side builds them (exact: every model is axisymmetric about the spin
+  // axis), so that a step's end point takes the forces its last evaluation built; on the rail they
+  // are in PCPF axes. The switching functions read only what does not depend on the axes;
+  // make_sample rotates what it reports.
   struct PointData {
     double t = std::numeric_limits<double>::quiet_NaN();
     State x{};
-    RelativeState rel;
+    Vec3 r_m = Vec3::Zero(), v_rel_m_s = Vec3::Zero();
     ForceSample f;
     double height_rate = 0.0;
   };
@@ -484,11 +511,22 @@ class FlightRunner {
     if (cache_.t == t && cache_.x == x) return cache_;
     cache_.t = t;
     cache_.x = x;
-    cache_.rel = model_.to_relative(t, x);
-    cache_.f = model_.forces(t, cache_.rel.r_pcpf_m, cache_.rel.v_rel_pcpf_m_s);
+    if (model_.mode.on_rail) {
+      const RelativeState rel = model_.to_relative(t, x);
+      cache_.r_m = rel.r_pcpf_m;
+      cache_.v_rel_m_s = rel.v_rel_pcpf_m_s;
+      cache_.f = model_.forces(t, cache_.r_m, cache_.v_rel_m_s);
+    } else {
+      cache_.r_m = Vec3(x[0], x[1], x[2]);
+      cache_.v_rel_m_s = model_.relative_velocity_icp(x);
+      if (step_end_forces_.t == t && step_end_forces_.x == x)
+        cache_.f = step_end_forces_.f;
+      else
+        cache_.f = model_.forces(t, cache_.r_m, cache_.v_rel_m_s);
+    }
     Vec3 e, n, up;
     model_.enu_axes(cache_.f.local, e, n, up);
-    cache_.height_rate = cache_.rel.v_rel_pcpf_m_s.dot(up);
+    cache_.height_rate = cache_.v_rel_m_s.dot(up);
     return cache_;
   }
 
@@ -503,7 +541,7 @@ class FlightRunner {
                             : (mission_.atmosphere.at(h + dh).density_kg_m3 -
                                mission_.atmosphere.at(h - dh).density_kg_m3) /
                                   (2.0 * dh);
-    Vec3 a_air = model_.relative_acceleration(p.f, p.rel.r_pcpf_m, p.rel.v_rel_pcpf_m_s, x[6]);
+    Vec3 a_air = model_.relative_acceleration(p.f, p.r_m, p.v_rel_m_s, x[6]);
     if (!mission_.wind.is_calm()) {
       const Vec2 dw = (mission_.wind.velocity_en(h + dh) - mission_.wind.velocity_en(h - dh)) /
                       (2.0 * dh) * p.height_rate;
@@ -549,7 +587,10 @@ class FlightRunner {
     return mission_.formulation == Formulation::flight_path && !model_.mode.on_rail;
   }
 
-  void invalidate_point_cache() { cache_.t = std::numeric_limits<double>::quiet_NaN(); }
+  void invalidate_point_cache() {
+    cache_.t = std::numeric_limits<double>::quiet_NaN();
+    step_end_forces_.t = std::numeric_limits<double>::quiet_NaN();
+  }
 
   void integrate_segment(double& t, State& x) {
     ++result_.statistics.restarts;
@@ -558,8 +599,9 @@ class FlightRunner {
       run_segment(flight_path_, FlightPathSystem{&model_, &result_.statistics.rhs_evaluations}, t,
                   x, true);
     } else {
-      run_segment(cartesian_, CartesianSystem{&model_, &result_.statistics.rhs_evaluations}, t, x,
-                  false);
+      run_segment(cartesian_,
+                  CartesianSystem{&model_, &result_.statistics.rhs_evaluations, &step_end_forces_},
+                  t, x, false);
     }
   }
 
@@ -847,7 +889,7 @@ class FlightRunner {
     auto update = [&](Extremum& e, double v) {
       if (v > e.value) e = {v, t, h};
     };
-    update(m.max_speed_m_s, p.rel.v_rel_pcpf_m_s.norm());
+    update(m.max_speed_m_s, p.v_rel_m_s.norm());
     update(m.max_mach, p.f.mach);
     update(m.max_dynamic_pressure_Pa, p.f.dynamic_pressure_Pa);
     update(m.max_acceleration_g, p.f.force_pcpf_N.norm() / mass / kStandardGravity);
@@ -884,35 +926,44 @@ class FlightRunner {
   Sample make_sample(double t, const State& x) {
     Sample s;
     const PointData& p = point(t, x);
+    const RelativeState rel = model_.to_relative(t, x);
     s.time_s = t;
     s.stage = model_.mode.stage;
     s.r_icp_m = Vec3(x[0], x[1], x[2]);
     s.v_icp_m_s = Vec3(x[3], x[4], x[5]);
-    s.r_pcpf_m = p.rel.r_pcpf_m;
-    s.v_rel_pcpf_m_s = p.rel.v_rel_pcpf_m_s;
+    s.r_pcpf_m = rel.r_pcpf_m;
+    s.v_rel_pcpf_m_s = rel.v_rel_pcpf_m_s;
     s.mass_kg = x[6];
-    const Geodetic g = mission_.planet.is_flat() ? model_.geodesy().to_geodetic(p.rel.r_pcpf_m)
-                                                 : p.f.local.geodetic();
+    // NOTE: p's latitude and height do not depend on its axes, its longitude does (ICP's off the
+    // rail): the PCPF one is taken from the PCPF position, as Geodesy::local_vertical takes it.
+    LocalVertical local = p.f.local;
+    const double equatorial =
+        std::sqrt(rel.r_pcpf_m.x() * rel.r_pcpf_m.x() + rel.r_pcpf_m.y() * rel.r_pcpf_m.y());
+    if (equatorial > 0.0) {
+      local.sin_longitude = rel.r_pcpf_m.y() / equatorial;
+      local.cos_longitude = rel.r_pcpf_m.x() / equatorial;
+    }
+    const Geodetic g =
+        mission_.planet.is_flat() ? model_.geodesy().to_geodetic(rel.r_pcpf_m) : local.geodetic();
     s.geodetic_latitude_rad = g.latitude_rad;
     s.longitude_rad = g.longitude_rad;
     s.height_m = g.height_m;
     s.height_above_launch_m = g.height_m - launch_height_;
     s.height_rate_m_s = p.height_rate;
-    const SphericalPosition sp = to_spherical(p.rel.r_pcpf_m);
+    const SphericalPosition sp = to_spherical(rel.r_pcpf_m);
     s.radius_m = sp.radius_m;
     s.geocentric_latitude_rad = sp.geocentric_latitude_rad;
     const Vec3 v_lvlh =
         mission_.planet.is_flat()
-            ? Vec3(p.rel.v_rel_pcpf_m_s.z(), p.rel.v_rel_pcpf_m_s.x(), p.rel.v_rel_pcpf_m_s.y())
-            : Vec3(C_lvlh_pcpf(sp.geocentric_latitude_rad, sp.longitude_rad) *
-                   p.rel.v_rel_pcpf_m_s);
+            ? Vec3(rel.v_rel_pcpf_m_s.z(), rel.v_rel_pcpf_m_s.x(), rel.v_rel_pcpf_m_s.y())
+            : Vec3(C_lvlh_pcpf(sp.geocentric_latitude_rad, sp.longitude_rad) * rel.v_rel_pcpf_m_s);
     s.speed_m_s = v_lvlh.norm();
     s.azimuth_rad = std::atan2(v_lvlh.y(), v_lvlh.z());
     s.flight_path_angle_rad = std::atan2(v_lvlh.x(), std::hypot(v_lvlh.y(), v_lvlh.z()));
     Vec3 e, n, up;
-    model_.enu_axes(p.f.local, e, n, up);
-    s.v_rel_ned_m_s = Vec3(p.rel.v_rel_pcpf_m_s.dot(n), p.rel.v_rel_pcpf_m_s.dot(e),
-                           -p.rel.v_rel_pcpf_m_s.dot(up));
+    model_.enu_axes(local, e, n, up);
+    s.v_rel_ned_m_s =
+        Vec3(rel.v_rel_pcpf_m_s.dot(n), rel.v_rel_pcpf_m_s.dot(e), -rel.v_rel_pcpf_m_s.dot(up));
     s.airspeed_m_s = p.f.airspeed_m_s;
     s.inertial_speed_m_s = s.v_icp_m_s.norm();
     s.mach = p.f.mach;
@@ -926,7 +977,7 @@ class FlightRunner {
     s.acceleration_g = p.f.force_pcpf_N.norm() / x[6] / kStandardGravity;
     if (mission_.planet.is_flat()) {
       const Vec3 r0 = model_.geodesy().to_pcpf(launch_point_);
-      s.downrange_m = std::hypot(p.rel.r_pcpf_m.x() - r0.x(), p.rel.r_pcpf_m.y() - r0.y());
+      s.downrange_m = std::hypot(rel.r_pcpf_m.x() - r0.x(), rel.r_pcpf_m.y() - r0.y());
     } else {
       double distance = 0.0;
       geodesic_.Inverse(launch_point_.latitude_rad * kRadToDeg,
@@ -983,6 +1034,7 @@ class FlightRunner {
   std::vector<double> g_at_b_;  ///< switching functions at the current sub-sample
   std::vector<TimeEvent> time_events_;
   PointData cache_;
+  StepEndForces step_end_forces_;
   State current_after_action_{};
   FlightResult result_;
   long next_output_index_ = 0;

@@ -103,8 +103,14 @@ class FlightModel {
   ForceSample forces(double t, const Vec3& r_pcpf, const Vec3& v_rel_pcpf) const;
 
   /// Cartesian ICP right-hand side (odeint signature): x = (r_icp in m, v_icp in m/s, m in kg),
-  /// dxdt in m/s, m/s², kg/s, t in s.
-  void cartesian_rhs(const State& x, State& dxdt, double t) const;
+  /// dxdt in m/s, m/s², kg/s, t in s. forces_out, if given, receives the forces (in ICP axes;
+  /// off the rail only, it is left as it is on the rail).
+  void cartesian_rhs(const State& x, State& dxdt, double t,
+                     ForceSample* forces_out = nullptr) const;
+  /// The Earth-relative velocity in ICP axes of a Cartesian state, v_icp − ω × r_icp (m/s).
+  Vec3 relative_velocity_icp(const State& x) const {
+    return Vec3(x[3], x[4], x[5]) - omega_.cross(Vec3(x[0], x[1], x[2]));
+  }
   /// An approximation of ∂f/∂x of cartesian_rhs at (x, t), for the W of a Rosenbrock-W stepper:
   /// the exact velocity rows, and the drag's and central gravitation's terms of the acceleration
   /// rows (in s⁻², s⁻¹ and m s⁻² kg⁻¹). Left out: ∂C_D/∂Mach, lift, side force and thrust
@@ -152,7 +158,9 @@ class FlightModel {
                                   ForceSample* out = nullptr) const;
 
  public:
-  /// The relative acceleration implied by already evaluated forces (rail constraint applied).
+  /// The relative acceleration implied by already evaluated forces (rail constraint applied), in
+  /// the axes of f, r and v: PCPF on the rail, any planet-centred axes with z along the spin axis
+  /// off it.
   Vec3 relative_acceleration(const ForceSample& f, const Vec3& r, const Vec3& v, double m) const;
 
  private:

@@ -64,7 +64,7 @@ class DormandPrince5 {
       const double remaining = t_limit - t0_;
       const bool landing = dt_ >= remaining;
       const double h = landing ? remaining : dt_;
-      const double e = attempt(system, h);
+      const double e = attempt(system, h, landing ? t_limit : t0_ + h);
       if (e <= 1.0) {
         t1_ = landing ? t_limit : t0_ + h;
         double next = h;
@@ -127,7 +127,7 @@ class DormandPrince5 {
 
   // One step of h from (t0, x0, k1): fills x1, k2…k7 and returns the error ratio.
   template <class System>
-  double attempt(System& system, double h) {
+  double attempt(System& system, double h, double t_end) {
     Vector y;
     for (std::size_t i = 0; i < N; ++i) y[i] = x0_[i] + h * kA21 * k1_[i];
     system(y, k2_, t0_ + h / 5.0);
@@ -146,7 +146,8 @@ class DormandPrince5 {
     for (std::size_t i = 0; i < N; ++i)
       x1_[i] =
           x0_[i] + h * (kB1 * k1_[i] + kB3 * k3_[i] + kB4 * k4_[i] + kB5 * k5_[i] + kB6 * k6_[i]);
-    system(x1_, k7_, t0_ + h);
+    // NOTE: at the time the step ends at, t_limit when it lands there (t₀ + h may round off it).
+    evaluate_at_step_end(system, x1_, k7_, t_end);
     double worst = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
       const double err = h * (kE1 * k1_[i] + kE3 * k3_[i] + kE4 * k4_[i] + kE5 * k5_[i] +

@@ -132,7 +132,7 @@ class RosenbrockW34 {
       if (e <= 1.0) {
         t1_ = landing ? t_limit : t0_ + h;
         x1_ = x_new;
-        system(x1_, f1_, t1_);
+        evaluate_at_step_end(system, x1_, f1_, t1_);
         ++steps_since_jacobian_;
         // NOTE: h, not the landing-shortened step, sets the next one unless the step was cut.
         const double grow =

@@ -19,6 +19,16 @@ inline double worse_error_ratio(double worst, double err, double scale) {
   return std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
 }
 
+/// f(t, x) at the state a step would end at: through the system's step_end(x, dxdt, t) where it
+/// has one (which may keep what it computes there for the step's end point), else its operator().
+template <class System, class Vector>
+void evaluate_at_step_end(System& system, const Vector& x, Vector& dxdt, double t) {
+  if constexpr (requires { system.step_end(x, dxdt, t); })
+    system.step_end(x, dxdt, t);
+  else
+    system(x, dxdt, t);
+}
+
 /// Throws DomainError when a step keeps failing: more than `max_rejected` tries, or a step no
 /// longer distinguishable from the time t (s) it starts at. `stepper` names it in the message.
 inline void require_step_possible(const char* stepper, int rejected, int max_rejected, double h,

@@ -85,9 +85,11 @@ struct IntegratorSettings {
   /// Every switching function is sampled at least this often (Orekit's maxCheck): a crossing there
   /// and back within a shorter time may be missed.
   /// NOTE: a time, not a count per step, because the steps range from milliseconds (ignition) to
-  /// 30 s (under a parachute); 2 s keeps the short-event guarantee where it matters at a fraction
-  /// of the cost of sampling every step twice.
-  double event_max_check_s = 2.0;
+  /// 30 s (under a parachute, in a coast). Steps longer than this come only where the error
+  /// control finds the motion slow and smooth; 5 s still finds the 10.6 s excursion of the
+  /// short-event test inside its 20 s step, and costs Calisto 12% less than 2 s did (whose
+  /// sub-samples were the parachute descent's largest cost after the right-hand side).
+  double event_max_check_s = 5.0;
   double event_time_tolerance_s = 1e-10;
   /// A flight that needs more steps than this stops with an error instead of running on (a
   /// near-singular state, a tolerance below what double precision can give).
