@@ -47,9 +47,13 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-std::string join(const std::vector<std::string>& items) {
+template <class Strings>
+std::string join(const Strings& items) {
   std::string s;
-  for (std::size_t i = 0; i < items.size(); ++i) s += (i > 0 ? ", " : "") + items[i];
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) s += ", ";
+    s += items[i];
+  }
   return s;
 }
 
@@ -85,14 +89,15 @@ std::size_t affinity(std::string_view word, std::string_view option) {
 
 /// The option a user most plausibly meant by `word` (ignoring case): the one of least affinity,
 /// if within max(2, length / 3).
-std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& options) {
+template <class Strings>
+std::optional<std::string> nearest(std::string_view word, const Strings& options) {
   const std::string w = lower(word);
   std::optional<std::string> best;
   std::size_t best_distance = std::max<std::size_t>(2, w.size() / 3) + 1;
-  for (const std::string& option : options) {
+  for (const auto& option : options) {
     const std::size_t d = affinity(w, lower(option));
     if (d < best_distance) {
-      best = option;
+      best = std::string(option);
       best_distance = d;
     }
   }
@@ -197,6 +202,7 @@ class DataCache {
   std::map<std::string, RaspMotor> rasp;
   std::map<std::string, NumericTable> csv;
   std::map<std::string, std::vector<std::vector<double>>> columns;  ///< SI columns of a csv
+  std::map<std::string, std::optional<LinearTable>> profiles;       ///< tables of a data file
   std::map<std::string, TabulatedAtmosphere> atmospheres;
 
  private:
@@ -266,14 +272,21 @@ class Table {
  public:
   /// `path` is the dotted name ("vehicle.stages"; "" for the top level), `array` whether the
   /// table is an element of an array of tables.
+  // NOTE: the keys are the reader's string literals, viewed, not copied: a Monte Carlo sample
+  // reads the whole document again.
   Table(const Source& source, const toml::table& table, std::string path, bool array,
-        std::vector<std::string> keys)
-      : source_(&source), table_(&table), path_(std::move(path)), keys_(std::move(keys)) {
-    name_ = path_.empty() ? "the mission file" : array ? "[[" + path_ + "]]" : "[" + path_ + "]";
+        std::vector<std::string_view> keys)
+      : source_(&source),
+        table_(&table),
+        path_(std::move(path)),
+        array_(array),
+        keys_(std::move(keys)) {
     reject_unknown_keys();
   }
 
-  const std::string& name() const { return name_; }
+  std::string name() const {
+    return path_.empty() ? "the mission file" : array_ ? "[[" + path_ + "]]" : "[" + path_ + "]";
+  }
   const Source& source() const { return *source_; }
   Location location() const {
     return path_.empty() ? Location{1, 1} : location_of(table_->source());
@@ -299,7 +312,7 @@ class Table {
     source_->fail(value_at(key), message);
   }
   [[noreturn]] void missing(std::string_view key, const std::string& note = "") const {
-    source_->fail(location(), "missing required " + describe(key, true) + " in " + name_ + note);
+    source_->fail(location(), "missing required " + describe(key, true) + " in " + name() + note);
   }
 
   // ---- scalars
@@ -406,7 +419,7 @@ class Table {
 
   // ---- tables
 
-  std::optional<Table> table(std::string_view key, std::vector<std::string> keys) {
+  std::optional<Table> table(std::string_view key, std::vector<std::string_view> keys) {
     const toml::node* n = get(key);
     if (n == nullptr) return std::nullopt;
     const auto* t = n->as_table();
@@ -415,13 +428,13 @@ class Table {
                     "expected a table for " + describe(key, false) + ", found " + type_name(*n));
     return Table(*source_, *t, child(key), false, std::move(keys));
   }
-  Table required_table(std::string_view key, std::vector<std::string> keys) {
+  Table required_table(std::string_view key, std::vector<std::string_view> keys) {
     if (!has(key)) missing(key);
     return *table(key, std::move(keys));
   }
 
   /// The elements of an array of tables ([[path.key]]); empty when the key is absent.
-  std::vector<Table> tables(std::string_view key, const std::vector<std::string>& keys) {
+  std::vector<Table> tables(std::string_view key, const std::vector<std::string_view>& keys) {
     std::vector<Table> out;
     const toml::node* n = get(key);
     if (n == nullptr) return out;
@@ -478,7 +491,7 @@ class Table {
     exclusive(a, b);
     if (!has(a) && !has(b))
       source_->fail(location(), "missing required key " + in_quotes(a) + " or " + in_quotes(b) +
-                                    " in " + name_);
+                                    " in " + name());
   }
 
   /// Rejects any key of the table that was not read: valid here, but not with `context` (e.g.
@@ -489,7 +502,7 @@ class Table {
     });
     if (unused)
       source_->fail(key_at(*unused),
-                    describe(*unused, false) + " in " + name_ + " does not apply" +
+                    describe(*unused, false) + " in " + name() + " does not apply" +
                         (context.empty() ? std::string(" here") : " with " + context));
   }
 
@@ -523,7 +536,7 @@ class Table {
     const toml::node* n = table_->get(*first);
     const bool top_table = path_.empty() && n != nullptr && n->is_table();
     std::string message = top_table ? "unknown table [" + *first + "]"
-                                    : "unknown key " + in_quotes(*first) + " in " + name_;
+                                    : "unknown key " + in_quotes(*first) + " in " + name();
     if (const auto near = nearest(*first, keys_))
       message +=
           " (did you mean " + (path_.empty() ? describe(*near, false) : in_quotes(*near)) + "?)";
@@ -535,8 +548,8 @@ class Table {
   const Source* source_;
   const toml::table* table_;
   std::string path_;
-  std::string name_;
-  std::vector<std::string> keys_;
+  bool array_ = false;
+  std::vector<std::string_view> keys_;
   std::vector<std::string> used_;
 };
 
@@ -633,6 +646,16 @@ Columns columns_of(const NumericTable& table, const std::vector<Column>& columns
 
 /// A tabulated quantity given as `key` (a constant number when `constant_ok`, or inline rows) or
 /// as `file_key` (a CSV file); nothing when neither is given. columns[0] is the abscissa.
+/// What identifies a data file's columns as read: the file, the header mode, each column's name,
+/// range and scale.
+std::string columns_cache_key(const fs::path& file, const std::vector<Column>& columns,
+                              HeaderMode header) {
+  std::string key = file.string() + (header == HeaderMode::required ? "|r" : "|o");
+  for (const Column& c : columns)
+    key += "|" + c.name + "|" + c.range.text() + "|" + format_number(c.scale);
+  return key;
+}
+
 std::optional<Columns> read_rows(Table& t, std::string_view key, std::string_view file_key,
                                  const std::vector<Column>& columns, HeaderMode header,
                                  bool constant_ok) {
@@ -645,10 +668,7 @@ std::optional<Columns> read_rows(Table& t, std::string_view key, std::string_vie
     if (cache == nullptr) return read();
     // NOTE: the columns in SI, not the file's table, are what a Monte Carlo sample needs again:
     // copying two vectors instead of the table with its per-row positions.
-    std::string cache_key = file->string() + (header == HeaderMode::required ? "|r" : "|o");
-    for (const Column& c : columns)
-      cache_key += "|" + c.name + "|" + c.range.text() + "|" + format_number(c.scale);
-    return cache->get(cache->columns, cache_key, read);
+    return cache->get(cache->columns, columns_cache_key(*file, columns, header), read);
   }
   const toml::node* n = t.get(key);
   if (n == nullptr) return std::nullopt;
@@ -669,9 +689,18 @@ std::optional<LinearTable> read_profile(Table& t, std::string_view key, std::str
                                         const Column& x, const Column& y,
                                         HeaderMode header = HeaderMode::required) {
   const Location at = t.has(file_key) ? t.value_at(file_key) : t.value_at(key);
-  const std::optional<Columns> c = read_rows(t, key, file_key, {x, y}, header, true);
-  if (!c) return std::nullopt;
-  return guarded(t.source(), at, [&] { return LinearTable((*c)[0], (*c)[1], std::string(key)); });
+  auto build = [&]() -> std::optional<LinearTable> {
+    const std::optional<Columns> c = read_rows(t, key, file_key, {x, y}, header, true);
+    if (!c) return std::nullopt;
+    return guarded(t.source(), at, [&] { return LinearTable((*c)[0], (*c)[1], std::string(key)); });
+  };
+  // NOTE: a table from a data file is the same for every Monte Carlo sample: it is checked and
+  // indexed once, then copied (a table written inline may hold a dispersed value, and is read).
+  DataCache* cache = t.source().cache();
+  if (cache == nullptr || !t.has(file_key)) return build();
+  const std::optional<fs::path> file = t.data_file(file_key);
+  return cache->get(cache->profiles,
+                    std::string(key) + "|" + columns_cache_key(*file, {x, y}, header), build);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1504,8 +1533,9 @@ std::vector<Dispersion> read_dispersions(const Source& source, const toml::table
 /// Reads a parsed mission; `dispersions` (if given) receives the [dispersions] entries.
 MissionSettings read_document(const Source& source, const toml::table& document,
                               std::vector<Dispersion>* dispersions) {
-  std::vector<std::string> keys{"mission", "planet",   "atmosphere",  "wind", "launch", "start",
-                                "vehicle", "steering", "integration", "end",  "output"};
+  std::vector<std::string_view> keys{"mission",     "planet", "atmosphere", "wind",
+                                     "launch",      "start",  "vehicle",    "steering",
+                                     "integration", "end",    "output"};
   // [dispersions] is known only when it is a table of dispersions: each entry a table, or keyed by
   // a parameter path (holding a '.'). Anything else stays an unknown table, as before the table
   // existed.

@@ -53,6 +53,15 @@ class DormandPrince5 {
     dt_ = std::min(dt, settings_.max_step);
   }
 
+  /// Goes on from the current end point with a first step dt, keeping its derivative: for a
+  /// restart at a kink (f continuous there), where f(t, x) would be evaluated again to the bit.
+  void continue_at_kink(double dt) {
+    t0_ = t1_;
+    x0_ = x1_;
+    k1_ = k7_;
+    dt_ = std::min(dt, settings_.max_step);
+  }
+
   /// One accepted step, of at most t_limit − current_time() (> 0). Returns the rejected tries.
   template <class System>
   int do_step(System& system, double t_limit) {

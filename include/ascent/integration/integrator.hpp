@@ -50,6 +50,19 @@ class Integrator {
   /// initial step (a jump in the forces: ignition, burnout, a parachute opening).
   /// kind: the stepper for this segment.
   void initialize(System system, const State& x, double t, bool keep_step, StepperKind kind) {
+    // NOTE: at a kink the derivative is continuous: where the restart is from the very point the
+    // last step ended at (a thrust-curve node it landed on), that step's last stage is f there.
+    const bool at_end_point = keep_step && kind == kind_ && started_ && t == t_ && x == x_;
+    started_ = true;
+    if (at_end_point && (kind_ == StepperKind::dopri5 || kind_ == StepperKind::ros34pw2)) {
+      system_ = system;
+      t_prev_ = t;
+      x_prev_ = x;
+      dt_ = std::min(dt_, settings_.max_step_s);
+      if (kind_ == StepperKind::dopri5) dopri5_.continue_at_kink(dt_);
+      if (kind_ == StepperKind::ros34pw2) rosenbrock_.continue_at_kink(dt_);
+      return;
+    }
     kind_ = kind;
     system_ = system;
     t_prev_ = t_ = t;
@@ -212,6 +225,7 @@ class Integrator {
   double t_prev_ = 0.0, t_ = 0.0, dt_ = 0.0;
   State x_prev_{}, x_{};
   long steps_ = 0, rejected_ = 0;
+  bool started_ = false;
 };
 
 #pragma GCC diagnostic pop

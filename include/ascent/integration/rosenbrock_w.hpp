@@ -112,6 +112,16 @@ class RosenbrockW34 {
     steps_since_jacobian_ = -1;  // NOTE: -1 = W must be formed before the next step
   }
 
+  /// Goes on from the current end point with a first step dt, keeping its derivative (and W):
+  /// for a restart at a kink (f continuous there), where f(t, x) would be evaluated again to the
+  /// bit.
+  void continue_at_kink(double dt) {
+    t0_ = t1_;
+    x0_ = x1_;
+    f0_ = f1_;
+    dt_ = std::min(dt, settings_.max_step);
+  }
+
   /// One accepted step of at most t_limit − current_time() (> 0). Returns the number of rejected
   /// tries it took.
   template <class System>
