@@ -469,6 +469,15 @@ class FlightRunner {
       }
       case Switch::insertion:
         return insertion_function(x);
+      case Switch::apogee:
+        return kinematics(t, x).height_rate;
+      case Switch::fairing_height:
+        return kinematics(t, x).height_m - mission_.vehicle.fairing.value;
+      case Switch::impact:
+        return kinematics(t, x).height_m - model_.ground_height_m();
+      case Switch::parachute_height:
+        return kinematics(t, x).height_m - model_.ground_height_m() -
+               mission_.vehicle.parachutes[static_cast<std::size_t>(e.index)].value;
       default:
         break;
     }
@@ -478,18 +487,34 @@ class FlightRunner {
         return p.f.mach - 1.0;
       case Switch::max_q:
         return dynamic_pressure_rate(x, p);
-      case Switch::apogee:
-        return p.height_rate;
-      case Switch::fairing_height:
-        return p.f.local.height_m - mission_.vehicle.fairing.value;
-      case Switch::impact:
-        return p.f.local.height_m - model_.ground_height_m();
-      case Switch::parachute_height:
-        return p.f.local.height_m - model_.ground_height_m() -
-               mission_.vehicle.parachutes[static_cast<std::size_t>(e.index)].value;
       default:
         return 0.0;
     }
+  }
+
+  struct Kinematics {
+    double height_m;     ///< geodetic, above the ellipsoid
+    double height_rate;  ///< m/s
+  };
+
+  // Height and height rate, from the point's data where it is at hand, else from the position and
+  // velocity alone: the switching functions of heights and of apogee need no forces, which saves
+  // three quarters of each of their evaluations while an event of theirs is located.
+  Kinematics kinematics(double t, const State& x) {
+    if (cache_.t == t && cache_.x == x) return {cache_.f.local.height_m, cache_.height_rate};
+    Vec3 r, v;
+    if (model_.mode.on_rail) {
+      const RelativeState rel = model_.to_relative(t, x);
+      r = rel.r_pcpf_m;
+      v = rel.v_rel_pcpf_m_s;
+    } else {
+      r = Vec3(x[0], x[1], x[2]);
+      v = model_.relative_velocity_icp(x);
+    }
+    const LocalVertical local = model_.geodesy().local_vertical(r);
+    Vec3 e, n, up;
+    model_.enu_axes(local, e, n, up);
+    return {local.height_m, v.dot(up)};
   }
 
   // NOTE: off the rail the position, the Earth-relative velocity and the forces are in ICP axes,
@@ -1049,7 +1074,9 @@ class FlightRunner {
   static constexpr int kStiffTestInterval = 4;
   static constexpr double kStiffStepFactor = 3.0;
   /// h λ above which the explicit step is taken to be near its stability limit (DOPRI5: 3.3).
-  static constexpr double kStabilityLimitedStep = 1.0;
+  /// NOTE: from 1.5 rather than 1 the trials that fail while the opening transient still sets the
+  /// step are not made (Calisto 748 → 719 evaluations, the VSB-30 1539 → 1522, same landings).
+  static constexpr double kStabilityLimitedStep = 1.5;
   bool lifted_off_checked_ = false;
 };
 
