@@ -202,7 +202,7 @@ class DataCache {
   std::map<std::string, RaspMotor> rasp;
   std::map<std::string, NumericTable> csv;
   std::map<std::string, std::vector<std::vector<double>>> columns;  ///< SI columns of a csv
-  std::map<std::string, std::optional<LinearTable>> profiles;       ///< tables of a data file
+  std::map<std::string, LinearTable> tables;  ///< tables made from data files alone
   std::map<std::string, TabulatedAtmosphere> atmospheres;
 
  private:
@@ -684,6 +684,15 @@ std::optional<Columns> read_rows(Table& t, std::string_view key, std::string_vie
   return rows_inline(t.source(), *array, key, columns);
 }
 
+/// A table made from data files alone, under `key`: the same for every Monte Carlo sample, so
+/// checked and indexed once per cache and copied after.
+template <class Build>
+LinearTable table_of_data_file(const Source& source, const std::string& key, Build build) {
+  DataCache* cache = source.cache();
+  if (cache == nullptr) return build();
+  return cache->get(cache->tables, key, build);
+}
+
 /// A y(x) table (see read_rows) as a LinearTable.
 std::optional<LinearTable> read_profile(Table& t, std::string_view key, std::string_view file_key,
                                         const Column& x, const Column& y,
@@ -694,13 +703,12 @@ std::optional<LinearTable> read_profile(Table& t, std::string_view key, std::str
     if (!c) return std::nullopt;
     return guarded(t.source(), at, [&] { return LinearTable((*c)[0], (*c)[1], std::string(key)); });
   };
-  // NOTE: a table from a data file is the same for every Monte Carlo sample: it is checked and
-  // indexed once, then copied (a table written inline may hold a dispersed value, and is read).
-  DataCache* cache = t.source().cache();
-  if (cache == nullptr || !t.has(file_key)) return build();
+  // NOTE: a table written inline may hold a dispersed value, and is read every time.
+  if (t.source().cache() == nullptr || !t.has(file_key)) return build();
   const std::optional<fs::path> file = t.data_file(file_key);
-  return cache->get(cache->profiles,
-                    std::string(key) + "|" + columns_cache_key(*file, {x, y}, header), build);
+  return table_of_data_file(t.source(),
+                            std::string(key) + "|" + columns_cache_key(*file, {x, y}, header),
+                            [&] { return *build(); });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1064,14 +1072,17 @@ PropulsionUnitSettings read_motor(Table& t, std::size_t index) {
                                   ? read_rasp_eng(file)
                                   : t.source().cache()->get(t.source().cache()->rasp, file.string(),
                                                             [&] { return read_rasp_eng(file); });
-      s.thrust_curve_N = guarded(t.source(), check_at, [&] {
-        return LinearTable(motor.time_s, motor.thrust_N, "thrust curve");
+      s.thrust_curve_N = table_of_data_file(t.source(), "thrust curve|" + file.string(), [&] {
+        return guarded(t.source(), check_at,
+                       [&] { return LinearTable(motor.time_s, motor.thrust_N, "thrust curve"); });
       });
       s.propellant_mass_kg = motor.propellant_mass_kg;
       s.dry_mass_kg = motor.total_mass_kg - motor.propellant_mass_kg;
       u.name = motor.name;
     } else if (has_extension(file, ".csv")) {
-      s.thrust_curve_N = thrust_curve_from_csv(t.source(), file);
+      s.thrust_curve_N = table_of_data_file(t.source(), "thrust curve|" + file.string(), [&] {
+        return thrust_curve_from_csv(t.source(), file);
+      });
       const std::string note = " (a CSV thrust curve does not give the motor's masses)";
       if (!t.has("propellant_mass_kg")) t.missing("propellant_mass_kg", note);
       if (!t.has("dry_mass_kg")) t.missing("dry_mass_kg", note);
