@@ -30,15 +30,29 @@ file(GLOB_RECURSE ASCENT_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(ascent ${ASCENT_SOURCES})
 target_include_directories(ascent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(ascent SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(ascent PUBLIC Eigen3::Eigen Boost::headers ${GeographicLib_LIBRARIES}
-                      tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-                      PRIVATE ascent_warnings)
+# NOTE: the command's start was a quarter of `ascent run`'s time, loading libstdc++ and the two
+# shared libraries most of it: toml++ is used in its header-only form (the Debian package's
+# headers), GeographicLib from its static archive, and the command links the C++ runtime in
+# (22.4 → 18.0 ms for `ascent run examples/calisto.toml`, perf stat -r 20).
+find_library(ASCENT_GEOGRAPHICLIB_STATIC NAMES libGeographicLib.a)
+if(ASCENT_GEOGRAPHICLIB_STATIC)
+  set(ASCENT_GEOGRAPHICLIB ${ASCENT_GEOGRAPHICLIB_STATIC})
+else()
+  set(ASCENT_GEOGRAPHICLIB ${GeographicLib_LIBRARIES})
+endif()
+get_target_property(ASCENT_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(ascent SYSTEM PUBLIC ${ASCENT_TOML_INCLUDE})
+target_compile_definitions(ascent PUBLIC TOML_HEADER_ONLY=1)
+target_link_libraries(ascent PUBLIC Eigen3::Eigen Boost::headers ${ASCENT_GEOGRAPHICLIB}
+                      nlohmann_json::nlohmann_json PRIVATE ascent_warnings)
+
 target_compile_definitions(ascent PUBLIC ASCENT_VERSION="${PROJECT_VERSION}"
                            ASCENT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(ascent_cli apps/ascent/main.cpp)
 set_target_properties(ascent_cli PROPERTIES OUTPUT_NAME ascent)
 target_link_libraries(ascent_cli PRIVATE ascent CLI11::CLI11 ascent_warnings)
+target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
 
 if(ASCENT_BUILD_TESTS)
   enable_testing()

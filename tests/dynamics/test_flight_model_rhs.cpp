@@ -188,3 +188,36 @@ TEST(FlightModelRhs, JacobianEstimateMatchesDifferencesOfTheRightHandSide) {
     EXPECT_GT(-J(5, 5), 0.1);  // the stiff term is there
   }
 }
+
+TEST(FlightModelRhs, TheForcesItHandsOutAreThoseOfItsEvaluationBitForBit) {
+  // The flight's switching functions take a step end's forces from the right-hand side's last
+  // evaluation there instead of evaluating them again: they must be what forces() gives at the
+  // same ICP position and Earth-relative velocity, to the bit. Calisto burning, in a wind.
+  MissionSettings m = test_missions::calisto();
+  m.wind = Wind(ConstantWind{6.0, 4.2});
+  FlightModel model(m);
+  model.mode.on_rail = false;
+  model.mode.lifted_off = true;
+  model.mode.power_on = true;
+  model.units[0].burning = true;
+  model.units[0].ignition_time_s = 0.0;
+  const Vec3 r0 = model.rail_origin_pcpf();
+  for (double t : {0.5, 2.0, 3.5}) {
+    const Vec3 r = r0 + 700.0 * t * model.rail_direction_pcpf();
+    const State x = model.from_relative(t, {r, 150.0 * t * model.rail_direction_pcpf()}, 18.0);
+    State dx{}, dx_plain{};
+    ForceSample handed;
+    model.cartesian_rhs(x, dx, t, &handed);
+    model.cartesian_rhs(x, dx_plain, t);
+    const ForceSample f = model.forces(t, Vec3(x[0], x[1], x[2]), model.relative_velocity_icp(x));
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(bits(handed.force_pcpf_N[k]), bits(f.force_pcpf_N[k]));
+      EXPECT_EQ(bits(handed.v_air_pcpf_m_s[k]), bits(f.v_air_pcpf_m_s[k]));
+    }
+    EXPECT_EQ(bits(handed.dynamic_pressure_Pa), bits(f.dynamic_pressure_Pa));
+    EXPECT_EQ(bits(handed.mach), bits(f.mach));
+    EXPECT_EQ(bits(handed.local.height_m), bits(f.local.height_m));
+    EXPECT_GT(handed.thrust_N, 0.0);
+    for (int k = 0; k < 7; ++k) EXPECT_EQ(bits(dx[k]), bits(dx_plain[k]));
+  }
+}
