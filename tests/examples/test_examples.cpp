@@ -441,6 +441,18 @@ TEST_P(ExampleFlight, FliesAndMatchesItsStatedValues) {
   EXPECT_GT(last.mass_kg, 0.0);
   EXPECT_FALSE(r.summary.termination.empty());
   EXPECT_NEAR(r.summary.final_time_s, last.time_s, 1e-9);
+  // Max q is recorded only where q beats every earlier maximum (the VSB-30's second stage does),
+  // and the last such event is the flight's maximum, which every sub-sample also updates.
+  double recorded_q = 0.0;
+  for (const EventRecord& e : r.events)
+    if (e.kind == EventKind::max_dynamic_pressure) {
+      EXPECT_GT(e.state.dynamic_pressure_Pa, recorded_q) << "at t = " << e.state.time_s;
+      recorded_q = e.state.dynamic_pressure_Pa;
+    }
+  if (recorded_q > 0.0) {
+    EXPECT_NEAR(recorded_q, r.summary.max_dynamic_pressure_Pa.value,
+                1e-6 * r.summary.max_dynamic_pressure_Pa.value);
+  }
 
   const auto check = checks().find(GetParam());
   ASSERT_NE(check, checks().end())
