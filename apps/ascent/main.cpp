@@ -12,6 +12,7 @@
 #include "ascent/analytic/projectile.hpp"
 #include "ascent/dynamics/flight_model.hpp"
 #include "ascent/environment/atmosphere.hpp"
+#include "ascent/io/background_sink.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/io/output.hpp"
@@ -43,23 +44,31 @@ int run_atmosphere(const std::string& model, double from_m, double to_m, double 
   return 0;
 }
 
-/// Streams samples to trajectory.csv and keeps their track points for the ground track.
+/// Keeps the samples' track points for the ground track, on the flight's thread, and streams the
+/// samples to trajectory.csv on a thread of its own (io::BackgroundSink).
 class TrajectoryRecorder : public ascent::SampleSink {
  public:
   /// expected_samples: room reserved up front. NOTE: growing by doubling copied the history
   /// twice over, and each page first touched costs a fault (a third of `ascent run`'s time).
-  TrajectoryRecorder(const fs::path& file, std::size_t expected_samples) : csv_(file) {
+  TrajectoryRecorder(const fs::path& file, std::size_t expected_samples)
+      : csv_(file), background_(csv_) {
     track_.reserve(expected_samples);
   }
   void on_sample(const ascent::Sample& s) override {
-    csv_.on_sample(s);
     track_.push_back(ascent::io::TrackPoint::of(s));
+    background_.on_sample(s);
   }
-  void close() { csv_.close(); }
-  std::vector<ascent::io::TrackPoint> take_track() { return std::move(track_); }
+  /// Waits for trajectory.csv to be written whole; throws what writing it threw.
+  void close() {
+    background_.finish();
+    csv_.close();
+  }
+  const std::vector<ascent::io::TrackPoint>& track() const { return track_; }
 
  private:
+  // NOTE: declared after csv_, so destroyed (its thread joined) before it.
   ascent::io::TrajectoryCsvWriter csv_;
+  ascent::io::BackgroundSink background_;
   std::vector<ascent::io::TrackPoint> track_;
 };
 
@@ -84,23 +93,27 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
   // NOTE: the time history streams into a .part file, renamed only when the flight completes, so an
   // interrupted or failed run never leaves something that looks like a finished result.
   const fs::path part = out_dir / "trajectory.csv.part";
-  ascent::FlightResult result;
-  std::vector<ascent::io::TrackPoint> track;
-  {
-    const double interval = mission.output.interval_s;
-    const std::size_t expected =
-        interval > 0.0
-            ? static_cast<std::size_t>(std::min(mission.end.max_time_s / interval + 2.0, 1e6))
-            : 0;
-    TrajectoryRecorder recorder(part, expected);
-    result = ascent::simulate(mission, &recorder);
-    recorder.close();
-    track = recorder.take_track();
-  }
-  fs::rename(part, out_dir / "trajectory.csv");
+  const double interval = mission.output.interval_s;
+  const std::size_t expected =
+      interval > 0.0
+          ? static_cast<std::size_t>(std::min(mission.end.max_time_s / interval + 2.0, 1e6))
+          : 0;
+  TrajectoryRecorder recorder(part, expected);
+  const ascent::FlightResult result = ascent::simulate(mission, &recorder);
+  // NOTE: the other files are written while trajectory.csv is still being formatted.
   ascent::io::write_events_csv(out_dir / "events.csv", result.events);
   ascent::io::write_summary_json(out_dir / "summary.json", mission, result);
-  ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, track, result.events);
+  ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, recorder.track(),
+                                     result.events);
+  try {
+    recorder.close();
+  } catch (...) {
+    // NOTE: no partial result: without its time history the others are not left behind either.
+    for (const char* name : {"events.csv", "summary.json", "ground_track.kml"})
+      fs::remove(out_dir / name);
+    throw;
+  }
+  fs::rename(part, out_dir / "trajectory.csv");
   std::cout << ascent::io::format_summary_text(mission, result);
   std::cout << "results: " << out_dir.string()
             << "/ (trajectory.csv, events.csv, summary.json, ground_track.kml)\n";
