@@ -16,7 +16,9 @@ build-bench/bench/ascent_study_accuracy
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 echo "== the whole command, with every output"
-hyperfine --warmup 3 --runs 30 \
+# NOTE: -N runs the command without an intermediate shell, whose start hyperfine would otherwise
+# estimate and subtract (a few milliseconds of noise on this machine).
+hyperfine -N --warmup 3 --runs 30 \
   "build-bench/ascent run examples/calisto.toml --out $out/run"
 echo "== Monte Carlo from the command line (summary outputs)"
 for threads in 1 2; do
