@@ -471,19 +471,32 @@ class OrderedWriter {
     if (std::fflush(out_) != 0) failed_ = true;
   }
   /// The row of the position'th sample of the run: written once all before it are.
+  /// NOTE: one thread at a time writes, outside the lock: a thread that finds another writing
+  /// leaves its row for that one to write, instead of waiting on the lock through the write and
+  /// the flush (with the flush under the lock, two threads met there at nearly every sample).
   void submit(std::size_t position, std::string row, bool ok) {
-    const std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
     pending_.emplace(position, std::make_pair(std::move(row), ok));
-    bool wrote = false;
-    while (!pending_.empty() && pending_.begin()->first == next_) {
-      put(pending_.begin()->second.first);
-      if (!pending_.begin()->second.second) ++failed_rows_;
-      pending_.erase(pending_.begin());
-      ++next_;
-      wrote = true;
+    if (writing_) return;
+    writing_ = true;
+    for (;;) {
+      batch_.clear();
+      while (!pending_.empty() && pending_.begin()->first == next_) {
+        batch_ += pending_.begin()->second.first;
+        if (!pending_.begin()->second.second) ++failed_rows_;
+        pending_.erase(pending_.begin());
+        ++next_;
+      }
+      if (batch_.empty()) break;
+      lock.unlock();
+      const bool ok_written = std::fwrite(batch_.data(), 1, batch_.size(), out_) == batch_.size() &&
+                              std::fflush(out_) == 0;
+      lock.lock();
+      if (!ok_written) failed_ = true;
     }
-    if (wrote && std::fflush(out_) != 0) failed_ = true;
+    writing_ = false;
   }
+  /// Rows taken for writing, in order (all written once no submit() is running).
   std::size_t written() {
     const std::lock_guard<std::mutex> lock(mutex_);
     return next_;
@@ -506,6 +519,8 @@ class OrderedWriter {
   std::size_t next_ = 0;
   long failed_rows_ = 0;
   bool failed_ = false;
+  bool writing_ = false;
+  std::string batch_;  ///< the rows being written, by the one thread writing (writing_)
 };
 
 std::string duration_text(double s) {
