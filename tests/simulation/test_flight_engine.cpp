@@ -253,6 +253,15 @@ TEST(FlightEngine, StepperAgreementOnATypicalFlight) {
   for (int i = 1; i < 3; ++i)
     EXPECT_LT((results[i].summary.impact->r_pcpf_m - results[0].summary.impact->r_pcpf_m).norm(),
               i == 1 ? 1e-3 : 1e-2);
+  // ROS34PW2 as the stepper of the whole flight, the rail included (where its W, the flight
+  // model's own Jacobian, leaves the forces out): 3rd order, so at 1e-10; the same bounds as
+  // RKF 7(8)'s (measured: 1.3e-6 m, 7.6e-8 m/s, 6.3e-7 m).
+  m.integrator.stepper = m.integrator.parachute_stepper = StepperKind::ros34pw2;
+  m.integrator.relative_tolerance = m.integrator.absolute_tolerance = 1e-10;
+  const FlightResult ros = simulate(m);
+  EXPECT_NEAR(ros.summary.apogee->height_m, apogee, 1e-3);
+  EXPECT_NEAR(ros.summary.rail_exit->speed_m_s, results[0].summary.rail_exit->speed_m_s, 1e-6);
+  EXPECT_LT((ros.summary.impact->r_pcpf_m - results[0].summary.impact->r_pcpf_m).norm(), 1e-3);
 }
 
 // A short event inside one step: in vacuum under uniform gravity the motion is a parabola, which
