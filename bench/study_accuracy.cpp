@@ -75,7 +75,7 @@ void study(const std::string& dir, const Case& c) {
   std::printf(
       "\n| parachute tolerance | evaluations | apogee height error [m] | impact point error [m] "
       "|\n|---|---|---|---|\n");
-  for (double tol : {1e-7, 1e-6, 1e-5, 1e-4}) {
+  for (double tol : {1e-7, 1e-6, 1e-5, 1e-4, 3e-4, 1e-3}) {
     MissionSettings m = base;
     m.integrator.parachute_relative_tolerance = m.integrator.parachute_absolute_tolerance = tol;
     const FlightResult r = simulate(m);

@@ -28,13 +28,15 @@ void set_tolerances_everywhere(IntegratorSettings& s, double tolerance) {
   s.parachute_relative_tolerance = s.parachute_absolute_tolerance = tolerance;
 }
 
-// Both flights reach the same apogee bit for bit, and a lands within 1 cm of the reference.
+// Both flights reach the same apogee bit for bit, and a lands within 2 cm of the reference: the
+// default parachute tolerance's own error, 7.2 mm (docs/performance.md), with room for other
+// step sequences; the accuracy-for-cost criterion is 1 m.
 void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResult& b,
                                          const FlightResult& reference) {
   ASSERT_TRUE(a.summary.impact && b.summary.impact && reference.summary.impact);
   EXPECT_EQ(a.summary.apogee->time_s, b.summary.apogee->time_s);
   EXPECT_EQ(a.summary.apogee->height_m, b.summary.apogee->height_m);
-  EXPECT_LT((a.summary.impact->r_pcpf_m - reference.summary.impact->r_pcpf_m).norm(), 0.01);
+  EXPECT_LT((a.summary.impact->r_pcpf_m - reference.summary.impact->r_pcpf_m).norm(), 0.02);
 }
 
 }  // namespace
@@ -54,18 +56,18 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   const FlightResult r = simulate(m), e = simulate(explicit_only), ref = simulate(reference);
   expect_same_ascent_and_landing_near(r, e, ref);
   ASSERT_TRUE(r.summary.impact && ref.summary.impact);
-  EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.01 / 5.2);
-  // The settled terminal speed: the parachute tolerance (1e-5 on ICP velocity components near
-  // 400 m/s) allows 4e-3 m/s per step, which the descent's relaxation at 4 /s damps (2.2e-4 m/s
-  // measured with 30 s steps).
+  EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.02 / 5.2);
+  // The settled terminal speed: the parachute tolerance (1e-4 on ICP velocity components near
+  // 400 m/s) allows 4e-2 m/s per step, which the descent's relaxation at 4 /s damps (4.9e-5 m/s
+  // measured).
   EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-3);
   EXPECT_LT(r.statistics.rhs_evaluations, 0.7 * e.statistics.rhs_evaluations);
 }
 
-// The parachute tolerances (default 1e-5) take over at the first opening, after apogee here: the
+// The parachute tolerances (default 1e-4) take over at the first opening, after apogee here: the
 // ascent is the same flight bit for bit as with 1e-7 throughout, the impact point stays within
-// 1 cm of the 1e-11 reference (1.6 mm measured against 1.3 mm; docs/performance.md) and the flight
-// needs fewer evaluations (842 against 1142 measured).
+// 2 cm of the 1e-11 reference (7.2 mm measured against 1.3 mm; docs/performance.md) and the flight
+// needs fewer evaluations (641 against 1065 measured).
 TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings tight = m;

@@ -62,12 +62,13 @@ struct IntegratorSettings {
   double relative_tolerance = 1e-7;
   double absolute_tolerance = 1e-7;  ///< on metres, m/s and kg alike
   /// The tolerances from the first parachute's opening on, whatever the stepper.
-  /// NOTE: the impact point is asked to within 1 m, the apogee to within 1 cm; under a parachute
-  /// 1e-5 keeps Calisto's impact point within 1.7 mm and the VSB-30's within 0.21 m (as at 1e-7
-  /// everywhere: their ascent's error dominates) for a quarter fewer evaluations of Calisto's
-  /// whole flight (docs/performance.md).
-  double parachute_relative_tolerance = 1e-5;
-  double parachute_absolute_tolerance = 1e-5;  ///< on metres, m/s and kg alike
+  /// NOTE: the impact point is asked to within 1 m, the apogee to within 1 cm. The impact error
+  /// grows with the tolerance under the parachutes (Calisto: 1.7 mm at 1e-5, 7.2 mm at 1e-4,
+  /// 3.8 cm at 1e-3; the VSB-30 0.21–0.17 m, its ascent's error): 1e-4 keeps a margin of over a
+  /// hundred and needs 40% fewer evaluations of Calisto's whole flight than 1e-7 (1065 → 641;
+  /// docs/performance.md).
+  double parachute_relative_tolerance = 1e-4;
+  double parachute_absolute_tolerance = 1e-4;  ///< on metres, m/s and kg alike
   /// The first step after a start or a jump in the forces; 0: chosen from the state and its
   /// derivatives (Hairer, Nørsett & Wanner's starting-step algorithm).
   double initial_step_s = 0.0;
