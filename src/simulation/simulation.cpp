@@ -1075,7 +1075,8 @@ class FlightRunner {
   static constexpr double kStiffStepFactor = 3.0;
   /// h λ above which the explicit step is taken to be near its stability limit (DOPRI5: 3.3).
   /// NOTE: from 1.5 rather than 1 the trials that fail while the opening transient still sets the
-  /// step are not made (Calisto 748 → 719 evaluations, the VSB-30 1539 → 1522, same landings).
+  /// step are not made (Calisto 748 → 719 evaluations, the VSB-30 1539 → 1522, same landings, with
+  /// the parachute tolerances at 1e-5).
   static constexpr double kStabilityLimitedStep = 1.5;
   bool lifted_off_checked_ = false;
 };

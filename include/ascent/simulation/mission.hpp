@@ -74,9 +74,9 @@ struct IntegratorSettings {
   double initial_step_s = 0.0;
   /// NOTE: events are still sampled every event_max_check_s within a long step, and every
   /// discontinuity in time is landed on, so this only caps what the error control allows: at 30 s
-  /// (against 10 s) Calisto needs 762 evaluations instead of 842, the VSB-30 1560 instead of 1763
-  /// and the launcher 738 instead of 822, with the same errors to within 0.1 mm, 1 mm and 2 mm
-  /// (docs/performance.md).
+  /// (against 10 s) Calisto needs 641 evaluations instead of 721, the VSB-30 1444 instead of 1652
+  /// and the launcher 720 instead of 804, and the results move by 6 µm (Calisto's impact point),
+  /// 2.8 mm (the VSB-30's apogee) and 1.4 mm (the launcher's).
   double max_step_s = 30.0;
   double fixed_step_s = 0.01;  ///< rk4 only
   /// Sub-intervals per step in which every switching function is sampled, so that an event that
