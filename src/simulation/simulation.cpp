@@ -492,6 +492,19 @@ class FlightRunner {
     }
   }
 
+  // The position r (m) and Earth-relative velocity v (m/s) in the axes the forces are built in:
+  // PCPF on the rail, ICP off it (see PointData).
+  void position_and_velocity(double t, const State& x, Vec3& r, Vec3& v) const {
+    if (model_.mode.on_rail) {
+      const RelativeState rel = model_.to_relative(t, x);
+      r = rel.r_pcpf_m;
+      v = rel.v_rel_pcpf_m_s;
+    } else {
+      r = Vec3(x[0], x[1], x[2]);
+      v = model_.relative_velocity_icp(x);
+    }
+  }
+
   struct Kinematics {
     double height_m;     ///< geodetic, above the ellipsoid
     double height_rate;  ///< m/s
@@ -503,14 +516,7 @@ class FlightRunner {
   Kinematics kinematics(double t, const State& x) {
     if (cache_.t == t && cache_.x == x) return {cache_.f.local.height_m, cache_.height_rate};
     Vec3 r, v;
-    if (model_.mode.on_rail) {
-      const RelativeState rel = model_.to_relative(t, x);
-      r = rel.r_pcpf_m;
-      v = rel.v_rel_pcpf_m_s;
-    } else {
-      r = Vec3(x[0], x[1], x[2]);
-      v = model_.relative_velocity_icp(x);
-    }
+    position_and_velocity(t, x, r, v);
     const LocalVertical local = model_.geodesy().local_vertical(r);
     Vec3 e, n, up;
     model_.enu_axes(local, e, n, up);
@@ -536,19 +542,11 @@ class FlightRunner {
     if (cache_.t == t && cache_.x == x) return cache_;
     cache_.t = t;
     cache_.x = x;
-    if (model_.mode.on_rail) {
-      const RelativeState rel = model_.to_relative(t, x);
-      cache_.r_m = rel.r_pcpf_m;
-      cache_.v_rel_m_s = rel.v_rel_pcpf_m_s;
+    position_and_velocity(t, x, cache_.r_m, cache_.v_rel_m_s);
+    if (!model_.mode.on_rail && step_end_forces_.t == t && step_end_forces_.x == x)
+      cache_.f = step_end_forces_.f;
+    else
       cache_.f = model_.forces(t, cache_.r_m, cache_.v_rel_m_s);
-    } else {
-      cache_.r_m = Vec3(x[0], x[1], x[2]);
-      cache_.v_rel_m_s = model_.relative_velocity_icp(x);
-      if (step_end_forces_.t == t && step_end_forces_.x == x)
-        cache_.f = step_end_forces_.f;
-      else
-        cache_.f = model_.forces(t, cache_.r_m, cache_.v_rel_m_s);
-    }
     Vec3 e, n, up;
     model_.enu_axes(cache_.f.local, e, n, up);
     cache_.height_rate = cache_.v_rel_m_s.dot(up);
