@@ -1002,11 +1002,16 @@ class FlightRunner {
       const Vec3 r0 = model_.geodesy().to_pcpf(launch_point_);
       s.downrange_m = std::hypot(rel.r_pcpf_m.x() - r0.x(), rel.r_pcpf_m.y() - r0.y());
     } else {
-      double distance = 0.0;
-      geodesic_.Inverse(launch_point_.latitude_rad * kRadToDeg,
-                        launch_point_.longitude_rad * kRadToDeg, g.latitude_rad * kRadToDeg,
-                        g.longitude_rad * kRadToDeg, distance);
-      s.downrange_m = distance;
+      // NOTE: events often come in pairs at one point (a burnout and its separation, apogee and
+      // a parachute's trigger): the geodesic inverse, half of a sample's cost, is kept for it.
+      if (!(g.latitude_rad == downrange_at_.latitude_rad &&
+            g.longitude_rad == downrange_at_.longitude_rad)) {
+        downrange_at_ = g;
+        geodesic_.Inverse(launch_point_.latitude_rad * kRadToDeg,
+                          launch_point_.longitude_rad * kRadToDeg, g.latitude_rad * kRadToDeg,
+                          g.longitude_rad * kRadToDeg, downrange_m_);
+      }
+      s.downrange_m = downrange_m_;
     }
     return s;
   }
@@ -1051,6 +1056,8 @@ class FlightRunner {
   Integrator<CartesianSystem> cartesian_;
   Integrator<FlightPathSystem> flight_path_;
   GeographicLib::Geodesic geodesic_;
+  Geodetic downrange_at_{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
+  double downrange_m_ = 0.0;  ///< the geodesic distance from the launch point to downrange_at_
   Geodetic launch_point_;
   double launch_height_ = 0.0;
   std::vector<StateEvent> events_;
