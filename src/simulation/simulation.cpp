@@ -583,7 +583,7 @@ class FlightRunner {
   // the tolerances allow) the maximum lies below the tangent at b, q(b) + |q̇(b)| h; the factor 2
   // is a margin for what is not. Under a parachute q sits near m g/(C_D S) with q̇ ≈ 0 and its sign
   // changes with the integration noise: each would otherwise be located to 1e-10 s (Calisto: 14
-  // locations, 40% of the flight's force evaluations) and then dropped.
+  // locations, a seventh of the flight's force evaluations and 242 → 201 µs) and then dropped.
   bool may_exceed_recorded_q(const PointData& at_b, double q_dot_b, double h) const {
     return at_b.f.dynamic_pressure_Pa + 2.0 * std::abs(q_dot_b) * h > largest_recorded_q_Pa_;
   }

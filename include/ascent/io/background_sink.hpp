@@ -1,8 +1,9 @@
 // A sample sink that hands the samples on to another one on a thread of its own, so that formatting
 // and writing them overlaps the integration that makes them.
 //
-// NOTE: a Calisto flight with its 0.1 s time history spends as long formatting trajectory.csv's
-// 104 000 numbers (std::to_chars, 40 ns each) as integrating; on two cores the two now overlap.
+// NOTE: a Calisto flight with its 0.1 s time history spends twice as long formatting and writing
+// trajectory.csv's 104 000 numbers (std::to_chars, 40 ns each; 5 ms in all) as integrating
+// (2.4 ms); on two cores the two now overlap.
 // The samples travel in chunks of kChunk, so the flight's thread takes a lock once per chunk; at
 // most kMaxChunksQueued chunks wait, beyond which the flight waits for the writer.
 #pragma once
