@@ -24,50 +24,29 @@
 
 namespace ascent {
 
+// NOTE: the first stage k₁ is the step start's derivative f₀ and, by FSAL, the last stage k₇ is the
+// step end's f₁: they are StepEnds' f0_ and f1_.
 template <std::size_t N>
-class DormandPrince5 {
+class DormandPrince5 : public StepEnds<N> {
+  using Base = StepEnds<N>;
+  using Base::control_, Base::dt_, Base::f0_, Base::f1_, Base::t0_, Base::t1_, Base::x0_, Base::x1_;
+
  public:
   using Vector = std::array<double, N>;
+  using Settings = StepControlSettings;
 
-  struct Settings {
-    double absolute_tolerance = 1e-8;
-    double relative_tolerance = 1e-8;
-    double max_step = std::numeric_limits<double>::infinity();
-  };
-
-  explicit DormandPrince5(const Settings& s) : settings_(s) {}
-
-  /// Changes the error tolerances from the next step on.
-  void set_tolerances(double absolute, double relative) {
-    settings_.absolute_tolerance = absolute;
-    settings_.relative_tolerance = relative;
-  }
+  explicit DormandPrince5(const Settings& s) : Base(s) {}
 
   /// Starts at (t, x) with a first step dt; evaluates f(t, x).
   template <class System>
   void initialize(System& system, const Vector& x, double t, double dt) {
-    t0_ = t1_ = t;
-    x0_ = x1_ = x;
-    system(x1_, k7_, t1_);
-    k1_ = k7_;
-    dt_ = std::min(dt, settings_.max_step);
-  }
-
-  /// Goes on from the current end point with a first step dt, keeping its derivative: for a
-  /// restart at a kink (f continuous there), where f(t, x) would be evaluated again to the bit.
-  void continue_at_kink(double dt) {
-    t0_ = t1_;
-    x0_ = x1_;
-    k1_ = k7_;
-    dt_ = std::min(dt, settings_.max_step);
+    this->start(system, x, t, dt);
   }
 
   /// One accepted step, of at most t_limit − current_time() (> 0). Returns the rejected tries.
   template <class System>
   int do_step(System& system, double t_limit) {
-    t0_ = t1_;
-    x0_ = x1_;
-    k1_ = k7_;
+    this->begin_step();
     int rejected = 0;
     for (;;) {
       const double remaining = t_limit - t0_;
@@ -78,12 +57,12 @@ class DormandPrince5 {
         t1_ = landing ? t_limit : t0_ + h;
         double next = h;
         if (e < 0.5) next = h * 0.9 * std::pow(std::max(e, kMinError), -1.0 / 5.0);
-        dt_ = std::min(next, settings_.max_step);
+        dt_ = std::min(next, control_.max_step);
         return rejected;
       }
       require_step_possible("dopri5", ++rejected, 500, h, t0_);
       dt_ = std::min(h * std::max(std::isfinite(e) ? 0.9 * std::pow(e, -1.0 / 3.0) : 0.0, 0.2),
-                     settings_.max_step);
+                     control_.max_step);
     }
   }
 
@@ -108,14 +87,9 @@ class DormandPrince5 {
                  w4 = h * (A * kB4 - C * X4), w5 = h * (A * kB5 + C * X5),
                  w6 = h * (A * kB6 - C * X6), w7 = h * (B + C * X7);
     for (std::size_t i = 0; i < N; ++i)
-      out[i] = x0_[i] + w1 * k1_[i] + w3 * k3_[i] + w4 * k4_[i] + w5 * k5_[i] + w6 * k6_[i] +
-               w7 * k7_[i];
+      out[i] = x0_[i] + w1 * f0_[i] + w3 * k3_[i] + w4 * k4_[i] + w5 * k5_[i] + w6 * k6_[i] +
+               w7 * f1_[i];
   }
-
-  double current_time() const { return t1_; }
-  double previous_time() const { return t0_; }
-  const Vector& current_state() const { return x1_; }
-  double current_time_step() const { return dt_; }
 
  private:
   static constexpr double kA21 = 1.0 / 5.0;
@@ -138,39 +112,37 @@ class DormandPrince5 {
   template <class System>
   double attempt(System& system, double h, double t_end) {
     Vector y;
-    for (std::size_t i = 0; i < N; ++i) y[i] = x0_[i] + h * kA21 * k1_[i];
+    for (std::size_t i = 0; i < N; ++i) y[i] = x0_[i] + h * kA21 * f0_[i];
     system(y, k2_, t0_ + h / 5.0);
-    for (std::size_t i = 0; i < N; ++i) y[i] = x0_[i] + h * (kA31 * k1_[i] + kA32 * k2_[i]);
+    for (std::size_t i = 0; i < N; ++i) y[i] = x0_[i] + h * (kA31 * f0_[i] + kA32 * k2_[i]);
     system(y, k3_, t0_ + h * 0.3);
     for (std::size_t i = 0; i < N; ++i)
-      y[i] = x0_[i] + h * (kA41 * k1_[i] + kA42 * k2_[i] + kA43 * k3_[i]);
+      y[i] = x0_[i] + h * (kA41 * f0_[i] + kA42 * k2_[i] + kA43 * k3_[i]);
     system(y, k4_, t0_ + h * 0.8);
     for (std::size_t i = 0; i < N; ++i)
-      y[i] = x0_[i] + h * (kA51 * k1_[i] + kA52 * k2_[i] + kA53 * k3_[i] + kA54 * k4_[i]);
+      y[i] = x0_[i] + h * (kA51 * f0_[i] + kA52 * k2_[i] + kA53 * k3_[i] + kA54 * k4_[i]);
     system(y, k5_, t0_ + h * (8.0 / 9.0));
     for (std::size_t i = 0; i < N; ++i)
       y[i] = x0_[i] +
-             h * (kA61 * k1_[i] + kA62 * k2_[i] + kA63 * k3_[i] + kA64 * k4_[i] + kA65 * k5_[i]);
+             h * (kA61 * f0_[i] + kA62 * k2_[i] + kA63 * k3_[i] + kA64 * k4_[i] + kA65 * k5_[i]);
     system(y, k6_, t0_ + h);
     for (std::size_t i = 0; i < N; ++i)
       x1_[i] =
-          x0_[i] + h * (kB1 * k1_[i] + kB3 * k3_[i] + kB4 * k4_[i] + kB5 * k5_[i] + kB6 * k6_[i]);
+          x0_[i] + h * (kB1 * f0_[i] + kB3 * k3_[i] + kB4 * k4_[i] + kB5 * k5_[i] + kB6 * k6_[i]);
     // NOTE: at the time the step ends at, t_limit when it lands there (t₀ + h may round off it).
-    evaluate_at_step_end(system, x1_, k7_, t_end);
+    evaluate_at_step_end(system, x1_, f1_, t_end);
     double worst = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
-      const double err = h * (kE1 * k1_[i] + kE3 * k3_[i] + kE4 * k4_[i] + kE5 * k5_[i] +
-                              kE6 * k6_[i] + kE7 * k7_[i]);
-      const double scale = settings_.absolute_tolerance +
-                           settings_.relative_tolerance * (std::abs(x0_[i]) + h * std::abs(k1_[i]));
+      const double err = h * (kE1 * f0_[i] + kE3 * k3_[i] + kE4 * k4_[i] + kE5 * k5_[i] +
+                              kE6 * k6_[i] + kE7 * f1_[i]);
+      const double scale = control_.absolute_tolerance +
+                           control_.relative_tolerance * (std::abs(x0_[i]) + h * std::abs(f0_[i]));
       worst = worse_error_ratio(worst, err, scale);
     }
     return worst;
   }
 
-  Settings settings_;
-  double t0_ = 0.0, t1_ = 0.0, dt_ = 0.0;
-  Vector x0_{}, x1_{}, k1_{}, k2_{}, k3_{}, k4_{}, k5_{}, k6_{}, k7_{};
+  Vector k2_{}, k3_{}, k4_{}, k5_{}, k6_{};
 };
 
 }  // namespace ascent

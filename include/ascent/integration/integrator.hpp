@@ -36,7 +36,8 @@ class Integrator {
         dopri5_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
         controlled78_(typename Controlled78::error_checker_type(s.absolute_tolerance,
                                                                 s.relative_tolerance, 1.0, 1.0)),
-        rosenbrock_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
+        rosenbrock_(
+            RosenbrockW34<7>::Settings{{s.absolute_tolerance, s.relative_tolerance, s.max_step_s}}),
         kind_(s.stepper) {
     if (!(s.relative_tolerance > 0.0 && s.absolute_tolerance >= 0.0 &&
           s.parachute_relative_tolerance > 0.0 && s.parachute_absolute_tolerance >= 0.0))

@@ -79,56 +79,38 @@ class SmallLU {
 };
 
 template <std::size_t N>
-class RosenbrockW34 {
+class RosenbrockW34 : public StepEnds<N> {
+  using Base = StepEnds<N>;
+  using Base::control_, Base::dt_, Base::f0_, Base::f1_, Base::t0_, Base::t1_, Base::x0_, Base::x1_;
+
  public:
   using Vector = std::array<double, N>;
 
-  struct Settings {
-    double absolute_tolerance = 1e-8;
-    double relative_tolerance = 1e-8;
-    double max_step = std::numeric_limits<double>::infinity();
-    /// Accepted steps after which W is formed again (it is also formed at every start and after
-    /// every rejected step). NOTE: the stiff mode under a parachute moves slowly with the
-    /// descent; forming W costs N evaluations, more than the step itself.
+  struct Settings : StepControlSettings {
+    /// Accepted steps after which a W formed by differences is formed again (it is also formed at
+    /// every start and after every rejected step; a system's own W is formed at every step).
+    /// NOTE: the stiff mode under a parachute moves slowly with the descent; forming W by
+    /// differences costs N evaluations, more than the step itself.
     int jacobian_refresh_steps = 8;
   };
 
-  explicit RosenbrockW34(const Settings& s) : settings_(s) {}
-
-  /// Changes the error tolerances from the next step on.
-  void set_tolerances(double absolute, double relative) {
-    settings_.absolute_tolerance = absolute;
-    settings_.relative_tolerance = relative;
-  }
+  explicit RosenbrockW34(const Settings& s)
+      : Base(s), jacobian_refresh_steps_(s.jacobian_refresh_steps) {}
 
   /// Starts at (t, x) with a first step dt; evaluates f(t, x).
   template <class System>
   void initialize(System& system, const Vector& x, double t, double dt) {
-    t0_ = t1_ = t;
-    x0_ = x1_ = x;
-    system(x1_, f1_, t1_);
-    f0_ = f1_;
-    dt_ = std::min(dt, settings_.max_step);
+    this->start(system, x, t, dt);
     steps_since_jacobian_ = -1;  // NOTE: -1 = W must be formed before the next step
   }
 
-  /// Goes on from the current end point with a first step dt, keeping its derivative (and W):
-  /// for a restart at a kink (f continuous there), where f(t, x) would be evaluated again to the
-  /// bit.
-  void continue_at_kink(double dt) {
-    t0_ = t1_;
-    x0_ = x1_;
-    f0_ = f1_;
-    dt_ = std::min(dt, settings_.max_step);
-  }
+  // NOTE: a restart at a kink (StepEnds::continue_at_kink) keeps W too.
 
   /// One accepted step of at most t_limit − current_time() (> 0). Returns the number of rejected
   /// tries it took.
   template <class System>
   int do_step(System& system, double t_limit) {
-    t0_ = t1_;
-    x0_ = x1_;
-    f0_ = f1_;
+    this->begin_step();
     int rejected = 0;
     for (;;) {
       if (steps_since_jacobian_ < 0 || steps_since_jacobian_ >= refresh_steps<System>())
@@ -148,7 +130,7 @@ class RosenbrockW34 {
         const double grow =
             e > 0.0 ? std::min(kMaxGrowth, kSafety * std::pow(e, -1.0 / 3.0)) : kMaxGrowth;
         const double basis = landing ? std::max(h, dt_) : h;
-        dt_ = std::min(basis * std::max(1.0, grow), settings_.max_step);
+        dt_ = std::min(basis * std::max(1.0, grow), control_.max_step);
         if (rejected > 0) dt_ = std::min(dt_, h);
         return rejected;
       }
@@ -185,12 +167,6 @@ class RosenbrockW34 {
       out[i] = h00 * x0_[i] + h10 * h * f0_[i] + h01 * x1_[i] + h11 * h * f1_[i];
   }
 
-  double current_time() const { return t1_; }
-  double previous_time() const { return t0_; }
-  const Vector& current_state() const { return x1_; }
-  const Vector& current_derivative() const { return f1_; }
-  double current_time_step() const { return dt_; }
-
  private:
   using Matrix = Eigen::Matrix<double, static_cast<int>(N), static_cast<int>(N)>;
   using Column = Eigen::Matrix<double, static_cast<int>(N), 1>;
@@ -221,7 +197,7 @@ class RosenbrockW34 {
   };
   template <class System>
   int refresh_steps() const {
-    return has_own_jacobian<System> ? 1 : settings_.jacobian_refresh_steps;
+    return has_own_jacobian<System> ? 1 : jacobian_refresh_steps_;
   }
 
   // W = ∂f/∂x: the system's own approximation where it has one, else forward differences around
@@ -284,17 +260,15 @@ class RosenbrockW34 {
     double worst = 0.0;
     for (std::size_t i = 0; i < N; ++i) {
       const double scale =
-          settings_.absolute_tolerance +
-          settings_.relative_tolerance * std::max(std::abs(x0_[i]), std::abs(x_new[i]));
+          control_.absolute_tolerance +
+          control_.relative_tolerance * std::max(std::abs(x0_[i]), std::abs(x_new[i]));
       worst = worse_error_ratio(worst, err[i], scale);
     }
     return worst;
   }
 
-  Settings settings_;
+  int jacobian_refresh_steps_;
   Matrix W_ = Matrix::Zero();
-  double t0_ = 0.0, t1_ = 0.0, dt_ = 0.0;
-  Vector x0_{}, x1_{}, f0_{}, f1_{};
   int steps_since_jacobian_ = -1;
 };
 

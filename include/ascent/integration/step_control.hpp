@@ -1,8 +1,11 @@
-// What the adaptive steppers of this folder (dormand_prince.hpp, rosenbrock_w.hpp) share in their
-// step-size control: the error norm's per-component update and the step-underflow check.
+// What the adaptive steppers of this folder (dormand_prince.hpp, rosenbrock_w.hpp) share: the
+// state they carry from step to step (the last step's ends with their derivatives, the next step,
+// the tolerances) and, in their step-size control, the error norm's per-component update, the
+// step-underflow check and the evaluation at a step's end.
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -10,6 +13,64 @@
 #include "ascent/math/types.hpp"
 
 namespace ascent {
+
+/// The error control of an adaptive stepper: per component |err| ≤ absolute + relative × (a
+/// magnitude of the state, the stepper's), and the largest step (in the units of t).
+struct StepControlSettings {
+  double absolute_tolerance = 1e-8;
+  double relative_tolerance = 1e-8;
+  double max_step = std::numeric_limits<double>::infinity();
+};
+
+/// The ends of the last step, (t₀, x₀, f₀) and (t₁, x₁, f₁) with f = ẋ, and the next step's length,
+/// of a one-step method with a derivative at both ends (DOPRI5's first and FSAL stages,
+/// ROS34PW2's Hermite data).
+template <std::size_t N>
+class StepEnds {
+ public:
+  using Vector = std::array<double, N>;
+
+  /// Changes the error tolerances from the next step on.
+  void set_tolerances(double absolute, double relative) {
+    control_.absolute_tolerance = absolute;
+    control_.relative_tolerance = relative;
+  }
+
+  /// Goes on from the current end point with a first step dt, keeping its derivative: for a
+  /// restart at a kink (f continuous there), where f(t, x) would be evaluated again to the bit.
+  void continue_at_kink(double dt) {
+    begin_step();
+    dt_ = std::min(dt, control_.max_step);
+  }
+
+  double current_time() const { return t1_; }
+  double previous_time() const { return t0_; }
+  const Vector& current_state() const { return x1_; }
+  double current_time_step() const { return dt_; }
+
+ protected:
+  explicit StepEnds(const StepControlSettings& s) : control_(s) {}
+
+  /// Both ends at (t, x), f(t, x) evaluated, a first step dt.
+  template <class System>
+  void start(System& system, const Vector& x, double t, double dt) {
+    t0_ = t1_ = t;
+    x0_ = x1_ = x;
+    system(x1_, f1_, t1_);
+    f0_ = f1_;
+    dt_ = std::min(dt, control_.max_step);
+  }
+  /// The last step's end becomes the next one's start.
+  void begin_step() {
+    t0_ = t1_;
+    x0_ = x1_;
+    f0_ = f1_;
+  }
+
+  StepControlSettings control_;
+  double t0_ = 0.0, t1_ = 0.0, dt_ = 0.0;
+  Vector x0_{}, x1_{}, f0_{}, f1_{};
+};
 
 /// The larger of `worst` and |err| / scale, the error norm's update for one component; a NaN
 /// ratio (a state the models cannot evaluate) counts as infinitely bad, so the step is rejected.
