@@ -957,15 +957,9 @@ class FlightRunner {
     s.r_pcpf_m = rel.r_pcpf_m;
     s.v_rel_pcpf_m_s = rel.v_rel_pcpf_m_s;
     s.mass_kg = x[6];
-    // NOTE: p's latitude and height do not depend on its axes, its longitude does (ICP's off the
-    // rail): the PCPF one is taken from the PCPF position, as Geodesy::local_vertical takes it.
-    LocalVertical local = p.f.local;
-    const double equatorial =
-        std::sqrt(rel.r_pcpf_m.x() * rel.r_pcpf_m.x() + rel.r_pcpf_m.y() * rel.r_pcpf_m.y());
-    if (equatorial > 0.0) {
-      local.sin_longitude = rel.r_pcpf_m.y() / equatorial;
-      local.cos_longitude = rel.r_pcpf_m.x() / equatorial;
-    }
+    // NOTE: p's axes are ICP's off the rail, whose longitudes are not the Earth's: the geodetic
+    // position is that of the PCPF one.
+    const LocalVertical local = model_.geodesy().local_vertical(rel.r_pcpf_m);
     const Geodetic g =
         mission_.planet.is_flat() ? model_.geodesy().to_geodetic(rel.r_pcpf_m) : local.geodetic();
     s.geodetic_latitude_rad = g.latitude_rad;
