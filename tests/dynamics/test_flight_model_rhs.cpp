@@ -168,8 +168,10 @@ TEST(FlightModelRhs, JacobianEstimateMatchesDifferencesOfTheRightHandSide) {
     const State x = model.from_relative(t, {r, Vec3(2.0, -1.0, -5.5)}, 17.5);
     Eigen::Matrix<double, 7, 7> J;
     model.cartesian_jacobian(x, t, J);
-    // Central differences: steps of 1 m, 1 mm/s and 1 g; their truncation error is below 1e-9
-    // of each column.
+    // Central differences: steps δ of 1 m, 1 mm/s and 1 g. Their truncation error is δ²/6 times
+    // the third derivative: for the drag a = −c |u| u (c = D/(m V²) ≈ 0.3 /m, V ≈ 6 m/s) about
+    // δ² c/(3V) ≈ 2e-8 s⁻¹ in the velocity columns, below 1e-11 in the others; rounding adds
+    // below 1e-12.
     const std::array<double, 7> step = {1.0, 1.0, 1.0, 1e-3, 1e-3, 1e-3, 1e-3};
     for (int j = 0; j < 7; ++j) {
       State xp = x, xm = x, fp{}, fm{};
@@ -180,8 +182,10 @@ TEST(FlightModelRhs, JacobianEstimateMatchesDifferencesOfTheRightHandSide) {
       for (int i = 0; i < 7; ++i) {
         const double difference = (fp[i] - fm[i]) / (2.0 * step[j]);
         // NOTE: what the estimate leaves out of ∂a/∂r is gravitation's zonal gradient, about
-        // 3 J2 (R/r)² μ/r³ ≈ 5e-9 s⁻²; the drag's ∂a/∂v is about 0.4 s⁻¹ here.
-        const double tolerance = j < 3 ? 1e-8 : 1e-6 * std::max(1.0, std::abs(difference));
+        // 3 J2 (R/r)² μ/r³ ≈ 5e-9 s⁻² (7.4e-9 measured with the differences' own error); in
+        // the velocity and mass columns nothing is left out, and the bound is five times the
+        // differences' truncation (2.4e-8 measured; the drag's ∂a/∂v is about 2 s⁻¹ here).
+        const double tolerance = j < 3 ? 1e-8 : 1e-7;
         EXPECT_NEAR(J(i, j), difference, tolerance) << "h " << h << " row " << i << " col " << j;
       }
     }
