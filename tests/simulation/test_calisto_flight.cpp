@@ -28,9 +28,10 @@ void set_tolerances_everywhere(IntegratorSettings& s, double tolerance) {
   s.parachute_relative_tolerance = s.parachute_absolute_tolerance = tolerance;
 }
 
-// Both flights reach the same apogee bit for bit, and a lands within 2 cm of the reference: the
-// default parachute tolerance's own error, 7.2 mm (docs/performance.md), with room for other
-// step sequences; the accuracy-for-cost criterion is 1 m.
+// Both flights reach the same apogee bit for bit, and a lands within 2 cm of the reference. NOTE:
+// the reference (all-DOPRI5 at 1e-11) is itself within 4e-6 m of the 1e-13 one; what the bound
+// holds to is the default parachute tolerance's own error, 7.2 mm measured (docs/performance.md),
+// with a factor of about 3 for other step sequences, far inside the study's 1 m criterion.
 void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResult& b,
                                          const FlightResult& reference) {
   ASSERT_TRUE(a.summary.impact && b.summary.impact && reference.summary.impact);
@@ -43,10 +44,9 @@ void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResu
 
 // Under a parachute the flight switches to ROS34PW2 once the descent has settled (the settled
 // descent is stiff: DOPRI5's step is held near 3.3 V_t/(2g) by stability). Against an all-DOPRI5
-// flight at 1e-11 (itself within 4e-6 m of the 1e-13 reference, docs/performance.md), the default
-// flight lands within 1 cm, 1 cm / 5.2 m/s in time: the default tolerances' own error, 1.6 mm,
-// with room for other step sequences (the accuracy-for-cost criterion is 1 m). Far fewer
-// evaluations, and the ascent is the same flight bit for bit.
+// flight at 1e-11, the default flight lands within 2 cm, 2 cm / 5.2 m/s in time (7.2 mm and
+// 0.67 ms measured; see expect_same_ascent_and_landing_near). Far fewer evaluations, and the
+// ascent is the same flight bit for bit.
 TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings explicit_only = m;
@@ -57,9 +57,10 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   expect_same_ascent_and_landing_near(r, e, ref);
   ASSERT_TRUE(r.summary.impact && ref.summary.impact);
   EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.02 / 5.2);
-  // The settled terminal speed: the parachute tolerance (1e-4 on ICP velocity components near
-  // 400 m/s) allows 4e-2 m/s per step, which the descent's relaxation at 4 /s damps (4.9e-5 m/s
-  // measured).
+  // The settled terminal speed. NOTE: a regression bound, not one derived from the tolerance:
+  // L-stable steps annihilate earlier errors, so what remains is the last step's local error,
+  // which the parachute tolerance lets be as large as 4e-2 m/s (1e-4 of ICP velocity components
+  // near 400 m/s); measured 4.9e-5 m/s, bound at twenty times that.
   EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-3);
   EXPECT_LT(r.statistics.rhs_evaluations, 0.7 * e.statistics.rhs_evaluations);
 }

@@ -85,26 +85,32 @@ long allocations_of(const MissionSettings& m, long& steps) {
   return g_allocations.load() - before;
 }
 
+// Flies `warm_up`, then `short_flight` and `long_flight`, and expects the long one to take at
+// least `step_ratio` times the short one's steps with the same allocations. Returns the long
+// flight's steps.
+// NOTE: the warm-up pays the process's one-time set-ups (the US 1976 upper-atmosphere tables are
+// built on their first query above 86 km); they are not part of any integration loop.
+long expect_allocations_independent_of_steps(const MissionSettings& warm_up,
+                                             const MissionSettings& short_flight,
+                                             const MissionSettings& long_flight, long step_ratio) {
+  long steps_short = 0, steps_long = 0;
+  allocations_of(warm_up, steps_short);
+  const long allocations_short = allocations_of(short_flight, steps_short);
+  const long allocations_long = allocations_of(long_flight, steps_long);
+  EXPECT_GT(steps_long, step_ratio * steps_short);
+  EXPECT_EQ(allocations_long, allocations_short) << "steps " << steps_short << " vs " << steps_long;
+  return steps_long;
+}
+
 }  // namespace
 
 TEST(NoAllocation, AllocationsDoNotGrowWithTheNumberOfSteps) {
-  long steps_short = 0, steps_long = 0;
-  // NOTE: a first flight pays the process's one-time set-ups (the US 1976 upper-atmosphere tables
-  // are built on their first query above 86 km); they are not part of any integration loop.
-  allocations_of(orbit(0.1), steps_short);
-  const long short_flight = allocations_of(orbit(1.0), steps_short);
-  const long long_flight = allocations_of(orbit(8.0), steps_long);
-  EXPECT_GT(steps_long, 5 * steps_short);
-  EXPECT_EQ(long_flight, short_flight) << "steps " << steps_short << " vs " << steps_long;
+  expect_allocations_independent_of_steps(orbit(0.1), orbit(1.0), orbit(8.0), 5);
 }
 
 TEST(NoAllocation, TheStiffParachuteStepperAllocatesNothingEither) {
-  long steps_short = 0, steps_long = 0;
-  allocations_of(parachute_descent(3000.0), steps_short);
-  const long short_flight = allocations_of(parachute_descent(3000.0), steps_short);
-  const long long_flight = allocations_of(parachute_descent(30000.0), steps_long);
-  EXPECT_GT(steps_long, 2 * steps_short);
-  EXPECT_EQ(long_flight, short_flight) << "steps " << steps_short << " vs " << steps_long;
+  const long steps_long = expect_allocations_independent_of_steps(
+      parachute_descent(3000.0), parachute_descent(3000.0), parachute_descent(30000.0), 2);
   // The stiff stepper did fly the descent: DOPRI5 alone needs several times the steps.
   MissionSettings explicit_only = parachute_descent(30000.0);
   explicit_only.integrator.parachute_stepper = explicit_only.integrator.stepper;
