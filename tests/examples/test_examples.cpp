@@ -449,9 +449,11 @@ TEST_P(ExampleFlight, FliesAndMatchesItsStatedValues) {
       EXPECT_GT(e.state.dynamic_pressure_Pa, recorded_q) << "at t = " << e.state.time_s;
       recorded_q = e.state.dynamic_pressure_Pa;
     }
+  // NOTE: located to 1e-10 s, where q̇ = 0, so q there is off the dense output's maximum by
+  // ½ |q̈| (1e-10 s)², below 1e-16 of it; the bound allows rounding (equal to the bit, measured).
   if (recorded_q > 0.0) {
     EXPECT_NEAR(recorded_q, r.summary.max_dynamic_pressure_Pa.value,
-                1e-6 * r.summary.max_dynamic_pressure_Pa.value);
+                1e-12 * r.summary.max_dynamic_pressure_Pa.value);
   }
 
   const auto check = checks().find(GetParam());
