@@ -651,7 +651,10 @@ AtmosphereState us1976_lower_direct(double z) {
 
 }  // namespace
 
-TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaTo1e12) {
+// NOTE: the bound comes from the two forms' own rounding: ln's, about 1.1e-16 absolute, times the
+// exponent |k| ≤ 34.2 gives 3.8e-15 relative in p, and exp and the reference's pow add an ulp or
+// two; 2e-14 (6e-15 measured). The density divides by the same T_M in both forms.
+TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaToRounding) {
   const Us1976Atmosphere atm;
   std::vector<double> heights;
   for (double z = -5000.0; z <= 86000.0; z += 7.3) heights.push_back(z);
@@ -671,15 +674,13 @@ TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaTo1e12) {
     const double er = std::fabs(got.density_kg_m3 / want.density_kg_m3 - 1.0);
     worst_p = std::max(worst_p, ep);
     worst_rho = std::max(worst_rho, er);
-    EXPECT_LE(ep, 1e-12) << "p at z = " << z;
-    EXPECT_LE(er, 1e-12) << "rho at z = " << z;
-    // The molecular-scale temperature (through the speed of sound) is formed exactly as before.
-    EXPECT_NEAR(molecular_temperature(got), want.temperature_K, 1e-12 * want.temperature_K)
+    EXPECT_LE(ep, 2e-14) << "p at z = " << z;
+    EXPECT_LE(er, 2e-14) << "rho at z = " << z;
+    // The molecular-scale temperature (through the speed of sound) is formed exactly as before:
+    // only the square root of a and its square back round (a few ulp).
+    EXPECT_NEAR(molecular_temperature(got), want.temperature_K, 2e-15 * want.temperature_K)
         << "T_M at z = " << z;
   }
-  // NOTE: the expected level is 1e-14 (ln's rounding times |k| <= 34.2); 1e-12 is the criterion.
-  EXPECT_LT(worst_p, 1e-13);
-  EXPECT_LT(worst_rho, 1e-13);
   std::printf("US 1976 < 86 km, exp/log form vs pow: worst rel. p %.2e, rho %.2e (%zu heights)\n",
               worst_p, worst_rho, heights.size());
 }
