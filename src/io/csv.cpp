@@ -129,12 +129,6 @@ bool parse_finite_double(std::string_view text, double& value) noexcept {
   return true;
 }
 
-std::string format_number(double value) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), value);
-  return std::string(buf.data(), r.ptr);
-}
-
 std::size_t NumericTable::index_of(std::string_view name) const noexcept {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i] == name) return i;

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "ascent/io/number_text.hpp"
+
 namespace ascent::io {
 
 namespace {
@@ -53,12 +55,6 @@ int column_after(const std::vector<Field>& fields) {
 }
 
 std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
-
-std::string format_number(double value) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), value);
-  return std::string(buf.data(), r.ptr);
-}
 
 // Parses a whole field as a finite double, or throws InputError at the field saying what was
 // wrong. `what` names the quantity ("time_s", "header field diameter_mm").

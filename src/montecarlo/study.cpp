@@ -24,6 +24,7 @@
 #include "ascent/environment/frames.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
+#include "ascent/io/number_text.hpp"
 #include "ascent/montecarlo/random.hpp"
 #include "ascent/montecarlo/statistics.hpp"
 #include "ascent/simulation/simulation.hpp"
@@ -40,26 +41,6 @@ constexpr const char* kFormat = "ascent-montecarlo-1";
 constexpr std::size_t kKmlMaxPoints = 20000;
 
 // ---- text ----------------------------------------------------------------------------------
-
-void append_number(std::string& out, double value) {
-  if (std::isnan(value)) {
-    out += "nan";
-    return;
-  }
-  if (std::isinf(value)) {
-    out += value > 0 ? "inf" : "-inf";
-    return;
-  }
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, ec == std::errc() ? end : buffer);
-}
-
-std::string number_text(double value) {
-  std::string s;
-  append_number(s, value);
-  return s;
-}
 
 /// RFC 4180: quoted when it holds a comma, a quote or a line break (line breaks become spaces).
 void append_field(std::string& out, std::string text) {
@@ -295,11 +276,11 @@ std::string row_line(long index, bool ok, const std::string& reason,
   append_field(s, reason);
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     s += ',';
-    if (input_given == nullptr || (*input_given)[i]) append_number(s, inputs[i]);
+    if (input_given == nullptr || (*input_given)[i]) io::append_number(s, inputs[i]);
   }
   for (std::size_t k = 0; k < outcome_count; ++k) {
     s += ',';
-    append_number(s, outcomes[k]);
+    io::append_number(s, outcomes[k]);
   }
   return s + '\n';
 }
@@ -653,7 +634,7 @@ Reports make_reports(const StudyInfo& info, const std::vector<Row>& rows) {
        "<Style id=\"ellipse\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle>"
        "<PolyStyle><color>200000ff</color></PolyStyle></Style>\n";
   auto coord = [&](double lon_deg, double lat_deg) {
-    k += number_text(lon_deg) + "," + number_text(lat_deg) + ",0 ";
+    k += io::format_number(lon_deg) + "," + io::format_number(lat_deg) + ",0 ";
   };
   k += "<Placemark><name>launch site</name><Point><coordinates>";
   coord(info.site.longitude_rad * kRadToDeg, info.site.latitude_rad * kRadToDeg);
@@ -669,8 +650,8 @@ Reports make_reports(const StudyInfo& info, const std::vector<Row>& rows) {
   }
   k += "</Folder>\n<Folder><name>dispersion ellipses</name>\n";
   for (const DispersionEllipse& el : ellipses) {
-    k += "<Placemark><name>" + number_text(el.k) + " sigma (" +
-         number_text(std::round(el.probability * 1000.0) / 10.0) +
+    k += "<Placemark><name>" + io::format_number(el.k) + " sigma (" +
+         io::format_number(std::round(el.probability * 1000.0) / 10.0) +
          " %)</name><styleUrl>#ellipse</styleUrl><Polygon><tessellate>1</tessellate>"
          "<outerBoundaryIs><LinearRing><coordinates>";
     const double th = el.orientation_deg * kDegToRad;

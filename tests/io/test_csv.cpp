@@ -256,12 +256,5 @@ TEST(CsvParseFiniteDouble, AcceptsDecimalNumbersOnly) {
   EXPECT_EQ(v, 7.0);  // untouched on failure
 }
 
-TEST(CsvFormatNumber, ShortestRoundTrip) {
-  EXPECT_EQ(format_number(0.1), "0.1");
-  EXPECT_EQ(format_number(5.0), "5");
-  EXPECT_EQ(format_number(-2.5e-7), "-2.5e-07");
-  EXPECT_EQ(format_number(101325.0), "101325");
-}
-
 }  // namespace
 }  // namespace ascent::io

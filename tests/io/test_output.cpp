@@ -14,6 +14,7 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +28,7 @@
 #include <vector>
 
 #include "../support/missions.hpp"
+#include "ascent/io/number_text.hpp"
 #include "ascent/io/output.hpp"
 #include "ascent/simulation/simulation.hpp"
 
@@ -631,6 +633,32 @@ TEST_F(OutputFiles, KmlFromTrackPointsEqualsKmlFromSamples) {
   for (const Sample& s : memory_->trajectory) track.push_back(TrackPoint::of(s));
   write_ground_track_kml(*dir_ / "from_points.kml", *mission_, track, memory_->events);
   EXPECT_EQ(read_text(*dir_ / "from_points.kml"), read_text(*dir_ / "ground_track.kml"));
+}
+
+// The path merges the samples and the events' states in time order, one point per distinct time
+// (the event's state where a sample falls on an event); given out of order, the same file results.
+TEST_F(OutputFiles, KmlPathMergesSamplesAndEventsInTimeOrder) {
+  std::vector<TrackPoint> track;
+  for (const Sample& s : memory_->trajectory) track.push_back(TrackPoint::of(s));
+  std::set<double> times;
+  for (const TrackPoint& p : track) times.insert(p.time_s);
+  for (const EventRecord& e : memory_->events) times.insert(e.state.time_s);
+  const std::string text = read_text(*dir_ / "ground_track.kml");
+  const std::size_t begin = text.find("<coordinates>\n"), end = text.find("</coordinates>", begin);
+  ASSERT_NE(begin, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  const std::string path = text.substr(begin, end - begin);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(path.begin(), path.end(), '\n')) - 1, times.size());
+  // The first point is the start event's state (t = 0, as the first sample), written as such.
+  std::string first;
+  append_fixed(first, memory_->events.front().state.longitude_rad * kRadToDeg, 9);
+  EXPECT_EQ(path.substr(0, path.find(',')), "<coordinates>\n        " + first);
+
+  std::vector<TrackPoint> reversed(track.rbegin(), track.rend());
+  std::vector<EventRecord> events(memory_->events.rbegin(), memory_->events.rend());
+  write_ground_track_kml(*dir_ / "reversed.kml", *mission_, reversed, events);
+  const std::string again = read_text(*dir_ / "reversed.kml");
+  EXPECT_EQ(again.substr(again.find("<coordinates>\n")), text.substr(begin));
 }
 
 TEST_F(OutputFiles, KmlEscapesNames) {

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "ascent/io/input_error.hpp"
+#include "ascent/io/number_text.hpp"  // format_number, for the messages
 
 namespace ascent::io {
 
@@ -72,8 +73,5 @@ bool parse_finite_double(std::string_view text, double& value) noexcept;
 /// on the row before it (line and column of that field; the message names both values and lines).
 void require_strictly_increasing(const NumericTable& table, std::size_t column_index,
                                  const std::filesystem::path& file);
-
-/// Shortest decimal text that reads back as `value` (for messages): 0.1 → "0.1", 1e-07 → "1e-07".
-std::string format_number(double value);
 
 }  // namespace ascent::io

@@ -1,0 +1,69 @@
+#include "ascent/io/number_text.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <system_error>
+
+namespace ascent::io {
+
+void append_number(std::string& out, double value) {
+  // NOTE: std::to_chars writes a negative NaN "-nan"; a NaN's sign means nothing in a result.
+  if (std::isnan(value)) {
+    out += "nan";
+    return;
+  }
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  // NOTE: 64 characters always hold the shortest round-trip form of a double (at most 24).
+  out.append(buffer, ec == std::errc() ? end : buffer);
+}
+
+std::string format_number(double value) {
+  std::string text;
+  append_number(text, value);
+  return text;
+}
+
+void append_fixed(std::string& out, double value, int decimals) {
+  static constexpr double kPowerOf10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+  static constexpr std::uint64_t kIntegerPowerOf10[] = {
+      1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
+  if (decimals < 0 || decimals > 9)
+    throw std::invalid_argument("append_fixed: decimals must be in [0, 9]");
+  const double scaled = std::abs(value) * kPowerOf10[decimals];
+  // NOTE: std::to_chars rounds the exact binary value, some 10 times slower (60 ns a number). Below
+  // 2^43 the product's rounding error is under 1e-3 of the last digit's unit, so rounding it
+  // instead differs only for values that close to a halfway point.
+  if (!(scaled < 0x1p43)) {  // also NaN and the infinities
+    if (std::isnan(value)) {
+      out += "nan";
+      return;
+    }
+    char buffer[352];  // NOTE: DBL_MAX in fixed notation with 9 decimals fits
+    const auto [end, ec] =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+    out.append(buffer, ec == std::errc() ? end : buffer);
+    return;
+  }
+  // NOTE: std::nearbyint rounds halves to even in the default rounding mode, as printf does.
+  const auto units = static_cast<std::uint64_t>(std::nearbyint(scaled));
+  const std::uint64_t unit = kIntegerPowerOf10[decimals];
+  char buffer[32];
+  char* p = buffer;
+  if (std::signbit(value)) *p++ = '-';
+  p = std::to_chars(p, buffer + sizeof buffer, units / unit).ptr;
+  if (decimals > 0) {
+    *p++ = '.';
+    std::uint64_t fraction = units % unit;
+    for (int i = decimals - 1; i >= 0; --i) {
+      p[i] = static_cast<char>('0' + fraction % 10);
+      fraction /= 10;
+    }
+    p += decimals;
+  }
+  out.append(buffer, p);
+}
+
+}  // namespace ascent::io
