@@ -27,9 +27,13 @@ void BackgroundSink::hand_over(bool last) {
   changed_.wait(lock, [&] { return queue_.size() < kMaxChunksQueued || error_; });
   if (!filling_.empty()) queue_.push_back(std::move(filling_));
   if (last) last_handed_ = true;
+  filling_ = std::vector<Sample>();
+  if (!spare_.empty()) {
+    filling_ = std::move(spare_.back());
+    spare_.pop_back();
+  }
   lock.unlock();
   changed_.notify_all();
-  filling_ = std::vector<Sample>();
   filling_.reserve(kChunk);
 }
 
@@ -53,6 +57,9 @@ void BackgroundSink::work() {
     changed_.notify_all();
     try {
       for (const Sample& s : chunk) target_.on_sample(s);
+      chunk.clear();
+      const std::lock_guard<std::mutex> lock(mutex_);
+      spare_.push_back(std::move(chunk));
     } catch (...) {
       const std::lock_guard<std::mutex> lock(mutex_);
       error_ = std::current_exception();

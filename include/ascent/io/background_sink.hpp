@@ -5,7 +5,11 @@
 // trajectory.csv's 104 000 numbers (std::to_chars, 40 ns each; 5 ms in all) as integrating
 // (2.4 ms); on two cores the two now overlap.
 // The samples travel in chunks of kChunk, so the flight's thread takes a lock once per chunk; at
-// most kMaxChunksQueued chunks wait, beyond which the flight waits for the writer.
+// most kMaxChunksQueued chunks wait, beyond which the flight waits for the writer. Written chunks
+// are filled again, so a flight's whole history passes through at most kMaxChunksQueued + 2 of
+// them. NOTE: each page a new chunk first touches costs a fault (11 µs on the virtual machine the
+// benchmarks ran on): with 64 chunks allowed to wait, `ascent run examples/calisto.toml` took 298
+// faults, with 8 252, and was as fast or faster (12.9 against 14.4 ms in one comparison).
 #pragma once
 
 #include <condition_variable>
@@ -23,7 +27,7 @@ namespace ascent::io {
 class BackgroundSink : public SampleSink {
  public:
   static constexpr std::size_t kChunk = 64;
-  static constexpr std::size_t kMaxChunksQueued = 64;
+  static constexpr std::size_t kMaxChunksQueued = 8;
 
   /// Starts the thread that calls target.on_sample(). `target` must outlive this object and is
   /// called from that thread alone until finish() returns.
@@ -48,6 +52,7 @@ class BackgroundSink : public SampleSink {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<std::vector<Sample>> queue_;
+  std::vector<std::vector<Sample>> spare_;  ///< written chunks, emptied, to be filled again
   bool last_handed_ = false;
   std::exception_ptr error_;
   std::thread worker_;
