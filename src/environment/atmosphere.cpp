@@ -356,7 +356,12 @@ AtmosphereState Us1976Atmosphere::at(double geometric_height_m) const {
     const auto& t = shared_tables();
     s.temperature_K = upper_temperature(z).T;
     s.pressure_Pa = std::exp(t.ln_pressure[i] + w * (t.ln_pressure[i + 1] - t.ln_pressure[i]));
-    s.density_kg_m3 = std::exp(t.ln_density[i] + w * (t.ln_density[i + 1] - t.ln_density[i]));
+    const double ln_density_slope = t.ln_density[i + 1] - t.ln_density[i];
+    s.density_kg_m3 = std::exp(t.ln_density[i] + w * ln_density_slope);
+    // NOTE: the derivative of the model as evaluated (ln ρ linear between the grid's nodes): what
+    // a difference of at() gives inside a grid interval, without its two calls (max q's q̇ above
+    // 86 km took a third of the orbital launcher's switching-function cost).
+    s.density_gradient_kg_m4 = s.density_kg_m3 * ln_density_slope * (1.0 / Tables::kGridStep);
     s.speed_of_sound_m_s = std::sqrt(kGamma * s.pressure_Pa / s.density_kg_m3);
   } else {
     const auto& t = shared_tables();
@@ -364,6 +369,7 @@ AtmosphereState Us1976Atmosphere::at(double geometric_height_m) const {
     s.temperature_K = t.top_temperature;
     s.pressure_Pa = std::exp(t.ln_pressure[Tables::kGridSize - 1] + t.top_ln_pressure_slope * dz);
     s.density_kg_m3 = std::exp(t.ln_density[Tables::kGridSize - 1] + t.top_ln_density_slope * dz);
+    s.density_gradient_kg_m4 = s.density_kg_m3 * t.top_ln_density_slope;
     // NOTE: p/rho is held (both decay, at different rates, but the ratio is taken at 1000 km so
     // that the speed of sound stays finite once both underflow).
     s.speed_of_sound_m_s = std::sqrt(kGamma * std::exp(t.ln_pressure[Tables::kGridSize - 1] -

@@ -710,8 +710,26 @@ TEST(AtmosphereUs1976, DensityGradientAgreesWithADifferenceOfDensities) {
   }
   // Below the model's floor the state is held, so the density does not change.
   EXPECT_EQ(us76.at(-6000.0).density_gradient_kg_m4, 0.0);
-  // Above 86 km the model gives none: the caller differences at().
-  EXPECT_TRUE(std::isnan(us76.at(90000.0).density_gradient_kg_m4));
+}
+
+// Above 86 km the density is exp of a function linear between the 100 m grid's nodes: the closed
+// form is that interpolant's derivative, so inside an interval it agrees with a central difference
+// of at() (δ = 1 m about each interval's middle) to the difference's truncation, (δ/H)²/6 ≤ 7e-9
+// relative for density scale heights H ≥ 5 km, and its rounding, 1e-16 / (δ/H) ≈ 5e-13. Hence
+// 2e-8. Above 1000 km the density decays at the top interval's rate, and the same holds.
+TEST(AtmosphereUs1976, DensityGradientAbove86kmIsTheInterpolantsDerivative) {
+  const Us1976Atmosphere us76;
+  for (double z = 86050.0; z < 1.0e6; z += 1700.0) {
+    const double d = 1.0;
+    const double numeric = (us76.at(z + d).density_kg_m3 - us76.at(z - d).density_kg_m3) / (2 * d);
+    const double closed = us76.at(z).density_gradient_kg_m4;
+    ASSERT_LT(closed, 0.0) << z;
+    EXPECT_NEAR(closed, numeric, 2e-8 * std::abs(numeric)) << z;
+  }
+  for (const double z : {1.0e6 + 500.0, 1.2e6}) {
+    const double numeric = (us76.at(z + 1.0).density_kg_m3 - us76.at(z - 1.0).density_kg_m3) / 2.0;
+    EXPECT_NEAR(us76.at(z).density_gradient_kg_m4, numeric, 2e-8 * std::abs(numeric)) << z;
+  }
 }
 
 TEST(AtmosphereModels, ExponentialAndScaledDensityGradients) {

@@ -33,8 +33,9 @@ struct AtmosphereState {
   double density_kg_m3 = 0.0;
   double speed_of_sound_m_s = 0.0;
   double dynamic_viscosity_Pa_s = 0.0;
-  /// dρ/dz (kg/m⁴, z the geometric height) where the model gives it in closed form (US 1976
-  /// below 86 km, the exponential model); NaN where it does not (take a difference of at()).
+  /// dρ/dz (kg/m⁴, z the geometric height) where the model gives it in closed form (US 1976: the
+  /// hydrostatic form below 86 km, the derivative of its ln ρ interpolant above; the exponential
+  /// model); NaN where it does not (take a difference of at()).
   double density_gradient_kg_m4 = std::numeric_limits<double>::quiet_NaN();
 };
 
