@@ -72,6 +72,28 @@ TEST(Cli, RunWritesEveryResultFile) {
   EXPECT_TRUE(fs::exists(work2 / "calisto" / "summary.json"));
 }
 
+// A run first removes what an earlier run left (so a failed run leaves nothing to pass for its
+// own), but only once the mission file has been read: a bad file leaves the folder as it was.
+TEST(Cli, RunReplacesEarlierResultsOnlyAfterTheMissionIsRead) {
+  const fs::path work = scratch("replace");
+  const char* results[] = {"trajectory.csv", "events.csv", "summary.json", "ground_track.kml"};
+  fs::create_directories(work / "out");
+  for (const char* f : results) std::ofstream(work / "out" / f) << "stale\n";
+  std::ofstream(work / "out" / "trajectory.png") << "a plot\n";
+  std::ofstream(work / "bad.toml") << "[mission\n";
+  EXPECT_EQ(run_cli("run bad.toml --out out", work).status, 2);
+  for (const char* f : results) EXPECT_EQ(slurp(work / "out" / f), "stale\n") << f;
+
+  const Outcome r =
+      run_cli("run \"" + std::string(ASCENT_EXAMPLES_DIR) + "/calisto.toml\" --out out", work);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(work / "out" / "trajectory.csv").rfind("time_s,stage,", 0), 0u);
+  EXPECT_EQ(slurp(work / "out" / "events.csv").rfind("event,label,", 0), 0u);
+  EXPECT_EQ(slurp(work / "out" / "summary.json").rfind("{", 0), 0u);
+  EXPECT_EQ(slurp(work / "out" / "ground_track.kml").rfind("<?xml", 0), 0u);
+  EXPECT_EQ(slurp(work / "out" / "trajectory.png"), "a plot\n");  // the plots are not results
+}
+
 TEST(Cli, AtmosphereTable) {
   const Outcome r = run_cli("atmosphere --from 0 --to 10000 --step 5000", scratch("atm"));
   ASSERT_EQ(r.status, 0) << r.err;
