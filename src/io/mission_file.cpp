@@ -281,6 +281,7 @@ class Table {
         path_(std::move(path)),
         array_(array),
         keys_(std::move(keys)) {
+    used_.reserve(table.size());
     reject_unknown_keys();
   }
 
@@ -295,9 +296,12 @@ class Table {
 
   /// The value of `key` (marked as used), or nullptr.
   const toml::node* get(std::string_view key) {
-    const toml::node* n = table_->get(key);
-    if (n != nullptr) used_.emplace_back(key);
-    return n;
+    const auto it = table_->find(key);
+    if (it == table_->end()) return nullptr;
+    // NOTE: a view of the table's own key, which outlives this cursor (a copy cost an allocation
+    // per key and Monte Carlo sample).
+    used_.push_back(it->first.str());
+    return &it->second;
   }
   Location value_at(std::string_view key) const {
     const toml::node* n = table_->get(key);
@@ -550,7 +554,7 @@ class Table {
   std::string path_;
   bool array_ = false;
   std::vector<std::string_view> keys_;
-  std::vector<std::string> used_;
+  std::vector<std::string_view> used_;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -1044,7 +1044,9 @@ class FlightRunner {
     }
   }
 
-  MissionSettings mission_;
+  // NOTE: the caller's, which outlives the runner (simulate() holds both); a copy cost a Monte
+  // Carlo sample 20 allocations.
+  const MissionSettings& mission_;
   FlightModel model_;
   SampleSink* sink_;
   Integrator<CartesianSystem> cartesian_;

@@ -47,7 +47,9 @@ double IntegratedProfile::time_of_integral(double target) const {
 
 namespace {
 
-void require(bool ok, const std::string& unit, const std::string& what) {
+// NOTE: `what` is a literal, made a message only on failure: a Monte Carlo sample checks every
+// point of a thrust curve.
+void require(bool ok, const std::string& unit, const char* what) {
   if (!ok) throw DomainError("propulsion unit '" + unit + "': " + what);
 }
 
@@ -80,6 +82,7 @@ PropulsionUnit::PropulsionUnit(const PropulsionUnitSettings& s)
     const double impulse = total_impulse_vacuum();
     require(impulse > 0.0, name_, "total impulse must be > 0 N s");
     exhaust_speed_ = impulse / propellant_mass_;
+    breakpoints_.reserve(m->thrust_curve_N.x().size());
     for (double x : m->thrust_curve_N.x())
       if (x > 0.0 && time_scale_ * x < burn_time_) breakpoints_.push_back(time_scale_ * x);
   } else {

@@ -15,26 +15,29 @@ double VehicleSettings::launch_mass() const {
 }
 
 void VehicleSettings::validate() const {
-  auto check = [&](bool ok, const std::string& what) {
+  // NOTE: the messages are formed only on failure: a Monte Carlo sample validates its vehicle.
+  auto check = [&](bool ok, const char* what) {
     if (!ok) throw DomainError("vehicle '" + name + "': " + what);
+  };
+  auto check_part = [&](bool ok, const char* kind, const std::string& part, const char* what) {
+    if (!ok) throw DomainError("vehicle '" + name + "': " + kind + " '" + part + "' " + what);
   };
   check(!stages.empty(), "needs at least one stage");
   check(std::isfinite(payload_mass_kg) && payload_mass_kg >= 0.0, "payload mass must be >= 0 kg");
   if (has_fairing) check(fairing.mass_kg >= 0.0, "fairing mass must be >= 0 kg");
   for (const auto& s : stages) {
-    check(std::isfinite(s.structure_mass_kg) && s.structure_mass_kg >= 0.0,
-          "stage '" + s.name + "' structure mass must be >= 0 kg");
-    check(s.ignition_delay_s >= 0.0 && s.separation_delay_s >= 0.0,
-          "stage '" + s.name + "' delays must be >= 0 s");
-    check(s.aerodynamics.reference_area_m2 >= 0.0,
-          "stage '" + s.name + "' reference area must be >= 0 m^2");
-    check(s.aerodynamics.drag_scale >= 0.0, "stage '" + s.name + "' drag scale must be >= 0");
+    check_part(std::isfinite(s.structure_mass_kg) && s.structure_mass_kg >= 0.0, "stage", s.name,
+               "structure mass must be >= 0 kg");
+    check_part(s.ignition_delay_s >= 0.0 && s.separation_delay_s >= 0.0, "stage", s.name,
+               "delays must be >= 0 s");
+    check_part(s.aerodynamics.reference_area_m2 >= 0.0, "stage", s.name,
+               "reference area must be >= 0 m^2");
+    check_part(s.aerodynamics.drag_scale >= 0.0, "stage", s.name, "drag scale must be >= 0");
   }
   for (const auto& p : parachutes) {
-    check(std::isfinite(p.cd_area_m2) && p.cd_area_m2 >= 0.0,
-          "parachute '" + p.name + "' C_D S must be >= 0 m^2");
-    check(std::isfinite(p.lag_s) && p.lag_s >= 0.0,
-          "parachute '" + p.name + "' lag must be >= 0 s");
+    check_part(std::isfinite(p.cd_area_m2) && p.cd_area_m2 >= 0.0, "parachute", p.name,
+               "C_D S must be >= 0 m^2");
+    check_part(std::isfinite(p.lag_s) && p.lag_s >= 0.0, "parachute", p.name, "lag must be >= 0 s");
   }
   check(launch_mass() > 0.0, "launch mass must be > 0 kg");
 }
