@@ -617,7 +617,10 @@ class FlightRunner {
 
   void integrate_segment(double& t, State& x) {
     ++result_.statistics.restarts;
-    invalidate_point_cache();
+    // NOTE: across a kink (a thrust-curve or steering node, or a change of stepper) the forces
+    // are continuous: those at the restart point, already evaluated, still hold (the switching
+    // functions' first evaluation costs none; 24 restarts in a Calisto flight).
+    if (!only_kinks_since_last_segment_) invalidate_point_cache();
     if (use_flight_path()) {
       run_segment(flight_path_, FlightPathSystem{&model_, &result_.statistics.rhs_evaluations}, t,
                   x, true);
