@@ -1328,10 +1328,12 @@ void read_end(Table& root, MissionSettings& m) {
 }
 
 void read_output(Table& root, MissionSettings& m) {
-  std::optional<Table> t = root.table("output", {"interval_s", "record_trajectory"});
+  std::optional<Table> t =
+      root.table("output", {"interval_s", "record_trajectory", "record_events"});
   if (!t) return;
   m.output.interval_s = t->number_or("interval_s", m.output.interval_s, kNonNegative);
   m.output.record_trajectory = t->boolean_or("record_trajectory", m.output.record_trajectory);
+  m.output.record_events = t->boolean_or("record_events", m.output.record_events);
   t->finish("");
 }
 

@@ -902,9 +902,19 @@ class FlightRunner {
   void record(EventKind kind, const std::string& label, double t, const State& x,
               double jettisoned_kg = 0.0) {
     invalidate_point_cache();  // an event's action may have changed the mode
-    result_.events.push_back({kind, label, make_sample(t, x), jettisoned_kg});
-    track_extrema(result_.events.back().state);
+    if (mission_.output.record_events || builds_summary(kind)) {
+      result_.events.push_back({kind, label, make_sample(t, x), jettisoned_kg});
+      track_extrema(result_.events.back().state);
+    } else {
+      track_extrema(t, point(t, x), x[6]);
+    }
     switch_steering_on(kind, t, x);
+  }
+
+  /// The events whose states the summary keeps (see OutputSettings::record_events).
+  static bool builds_summary(EventKind kind) {
+    return kind == EventKind::rail_exit || kind == EventKind::burnout ||
+           kind == EventKind::apogee || kind == EventKind::impact;
   }
 
   // NOTE: maxima are also updated at every event sub-sample from the forces already evaluated

@@ -319,6 +319,7 @@ TEST_F(MissionFile, DefaultsOfAMinimalMission) {
   EXPECT_EQ(m.end.insertion, InsertionTarget::none);
   EXPECT_EQ(m.output.interval_s, d.output.interval_s);
   EXPECT_EQ(m.output.record_trajectory, true);
+  EXPECT_EQ(m.output.record_events, true);
 }
 
 TEST_F(MissionFile, LaunchSiteDefaults) {
@@ -696,6 +697,7 @@ stop_at_insertion = false
 [output]
 interval_s = 0.0
 record_trajectory = false
+record_events = false
 )");
   EXPECT_EQ(m.vehicle.parachutes[0].name, "parachute 1");
   EXPECT_EQ(m.vehicle.parachutes[0].trigger, ParachuteTrigger::time);
@@ -722,6 +724,7 @@ record_trajectory = false
   EXPECT_FALSE(m.end.stop_at_insertion);
   EXPECT_EQ(m.output.interval_s, 0.0);
   EXPECT_FALSE(m.output.record_trajectory);
+  EXPECT_FALSE(m.output.record_events);
 }
 
 TEST_F(MissionFile, MissingMissionFile) {

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "../support/missions.hpp"
 #include "ascent/simulation/simulation.hpp"
@@ -80,4 +82,49 @@ TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
   expect_same_ascent_and_landing_near(r, t, ref);
   expect_same_ascent_and_landing_near(t, r, ref);
   EXPECT_LT(r.statistics.rhs_evaluations, 0.85 * t.statistics.rhs_evaluations);
+}
+
+// OutputSettings::record_events = false keeps only the events the summary is built from; the
+// flight and its summary are the same. NOTE: the maxima see the other events' states through the
+// forces at their points rather than through full samples: Mach, q and the acceleration are the
+// same expressions of the same forces (equal to the bit); the speed is the norm of the same
+// Earth-relative velocity in other axes, equal to its rounding (1e-15 relative).
+TEST(CalistoFlight, SummaryOnlyEventsLeaveTheFlightAndItsSummaryAsTheyAre) {
+  MissionSettings m = test_missions::calisto();
+  m.output.interval_s = 0.0;
+  const FlightResult full = simulate(m);
+  m.output.record_events = false;
+  const FlightResult brief = simulate(m);
+
+  std::vector<EventKind> kept;
+  for (const EventRecord& e : full.events)
+    if (e.kind == EventKind::rail_exit || e.kind == EventKind::burnout ||
+        e.kind == EventKind::apogee || e.kind == EventKind::impact)
+      kept.push_back(e.kind);
+  ASSERT_EQ(kept.size(), 4u);
+  ASSERT_EQ(brief.events.size(), kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(brief.events[i].kind, kept[i]);
+  EXPECT_LT(brief.events.size(), full.events.size());
+
+  EXPECT_EQ(brief.statistics.steps, full.statistics.steps);
+  EXPECT_EQ(brief.statistics.rhs_evaluations, full.statistics.rhs_evaluations);
+  const Summary &a = full.summary, &b = brief.summary;
+  ASSERT_TRUE(b.apogee && b.impact && b.rail_exit);
+  for (const auto& [x, y] : {std::pair{*a.apogee, *b.apogee}, std::pair{*a.impact, *b.impact},
+                             std::pair{*a.rail_exit, *b.rail_exit}}) {
+    EXPECT_EQ(x.time_s, y.time_s);
+    EXPECT_EQ(x.r_icp_m, y.r_icp_m);
+    EXPECT_EQ(x.height_m, y.height_m);
+    EXPECT_EQ(x.downrange_m, y.downrange_m);
+    EXPECT_EQ(x.speed_m_s, y.speed_m_s);
+  }
+  ASSERT_EQ(b.burnouts.size(), a.burnouts.size());
+  EXPECT_EQ(b.burnouts[0].state.time_s, a.burnouts[0].state.time_s);
+  EXPECT_EQ(b.max_mach.value, a.max_mach.value);
+  EXPECT_EQ(b.max_mach.time_s, a.max_mach.time_s);
+  EXPECT_EQ(b.max_dynamic_pressure_Pa.value, a.max_dynamic_pressure_Pa.value);
+  EXPECT_EQ(b.max_dynamic_pressure_Pa.time_s, a.max_dynamic_pressure_Pa.time_s);
+  EXPECT_EQ(b.max_acceleration_g.value, a.max_acceleration_g.value);
+  EXPECT_NEAR(b.max_speed_m_s.value, a.max_speed_m_s.value, 1e-15 * a.max_speed_m_s.value);
+  EXPECT_EQ(b.final_time_s, a.final_time_s);
 }

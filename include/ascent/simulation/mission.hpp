@@ -113,6 +113,11 @@ struct EndConditions {
 struct OutputSettings {
   double interval_s = 0.1;  ///< ≤ 0: events only
   bool record_trajectory = true;
+  /// false: FlightResult::events holds only the events the summary is built from (rail exit,
+  /// burnouts, apogee, impact); the others are still located and acted on, and the maxima still
+  /// see their states. NOTE: a Monte Carlo study needs no more, and a full record costs each
+  /// event a sample and its geodesic (3% of a Calisto flight).
+  bool record_events = true;
 };
 
 struct MissionSettings {
