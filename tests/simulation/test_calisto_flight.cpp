@@ -1,7 +1,6 @@
 // Calisto from lift-off to impact through the library API.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <utility>
 #include <vector>
 
@@ -10,17 +9,59 @@
 
 using namespace ascent;
 
-TEST(CalistoFlight, FliesToApogeeAndLands) {
-  MissionSettings m = test_missions::calisto();
+// The flight's structure through the library API: the events in their order, the time history
+// on its exact grid, the mass, and the landing on the launch site's ground.
+//  - Events: the sequence of the mission (docs/outputs.md), times non-decreasing.
+//  - Samples at t = k·0.1 s exactly (the dense output's grid), up to the impact.
+//  - Mass: non-increasing and, from burnout on, the dry mass reached there, both to the dense
+//    output's rounding (3.6e-15 kg measured; bound 1e-12 kg). That mass is the structure
+//    (14.426 kg) and the motor's case (1.815 kg): the mass flow, proportional to the
+//    piecewise-linear thrust whose nodes the steps land on, integrates to the propellant mass to
+//    rounding (bound 1e-9 kg).
+//  - Impact: the height crossing located to 1e-10 s at 5.2 m/s, so the height above launch is
+//    within 1e-6 m of zero (5e-10 m expected, a margin for the interpolant's own error).
+TEST(CalistoFlight, EventsSamplesMassAndLandingAreConsistent) {
+  const MissionSettings m = test_missions::calisto();
   const FlightResult r = simulate(m);
-  for (const auto& e : r.events)
-    std::printf("%-22s %-8s t=%10.5f h=%10.3f v=%9.3f m=%8.4f mach=%6.4f\n", to_string(e.kind),
-                e.label.c_str(), e.state.time_s, e.state.height_above_launch_m, e.state.speed_m_s,
-                e.state.mass_kg, e.state.mach);
-  std::printf("steps %ld evals %ld restarts %ld samples %zu\n", r.statistics.steps,
-              r.statistics.rhs_evaluations, r.statistics.restarts, r.trajectory.size());
-  ASSERT_TRUE(r.summary.apogee.has_value());
-  ASSERT_TRUE(r.summary.impact.has_value());
+  const std::vector<EventKind> expected = {EventKind::start,
+                                           EventKind::ignition,
+                                           EventKind::liftoff,
+                                           EventKind::rail_exit,
+                                           EventKind::max_dynamic_pressure,
+                                           EventKind::burnout,
+                                           EventKind::apogee,
+                                           EventKind::parachute_trigger,
+                                           EventKind::parachute_deployed,
+                                           EventKind::parachute_trigger,
+                                           EventKind::parachute_deployed,
+                                           EventKind::impact};
+  ASSERT_EQ(r.events.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(r.events[i].kind, expected[i]) << i << ": " << to_string(r.events[i].kind);
+    if (i > 0) {
+      EXPECT_GE(r.events[i].state.time_s, r.events[i - 1].state.time_s) << i;
+    }
+  }
+  EXPECT_EQ(r.summary.termination, "impact");
+  const Sample& impact = r.events.back().state;
+
+  ASSERT_GT(r.trajectory.size(), 3000u);
+  const double burnout_s = r.summary.burnouts.at(0).state.time_s;
+  const double dry_kg = r.summary.burnouts.at(0).state.mass_kg;
+  EXPECT_NEAR(dry_kg, 14.426 + 1.815, 1e-9);
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+    const Sample& s = r.trajectory[k];
+    ASSERT_EQ(s.time_s, static_cast<double>(k) * m.output.interval_s) << k;
+    ASSERT_LE(s.time_s, impact.time_s) << k;
+    if (k > 0) {
+      ASSERT_LE(s.mass_kg, r.trajectory[k - 1].mass_kg + 1e-12) << k;
+    }
+    if (s.time_s > burnout_s) {
+      ASSERT_NEAR(s.mass_kg, dry_kg, 1e-12) << k;
+    }
+  }
+  EXPECT_NEAR(impact.height_above_launch_m, 0.0, 1e-6);
+  EXPECT_LT(impact.height_rate_m_s, 0.0);
 }
 
 namespace {
