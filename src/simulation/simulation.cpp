@@ -510,11 +510,15 @@ class FlightRunner {
     double height_rate;  ///< m/s
   };
 
-  // Height and height rate, from the point's data where it is at hand, else from the position and
-  // velocity alone: the switching functions of heights and of apogee need no forces, which saves
-  // three quarters of each of their evaluations while an event of theirs is located.
+  // Height and height rate, from the point's data where it is at hand (the point's cache, or a step
+  // end's forces), else from the position and velocity alone: the switching functions of heights
+  // and of apogee need no forces, which saves three quarters of each of their evaluations while an
+  // event of theirs is located.
   Kinematics kinematics(double t, const State& x) {
-    if (cache_.t == t && cache_.x == x) return {cache_.f.local.height_m, cache_.height_rate};
+    if ((cache_.t == t && cache_.x == x) || step_end_forces_at(t, x)) {
+      const PointData& p = point(t, x);
+      return {p.f.local.height_m, p.height_rate};
+    }
     Vec3 r, v;
     position_and_velocity(t, x, r, v);
     const LocalVertical local = model_.geodesy().local_vertical(r);
@@ -538,12 +542,17 @@ class FlightRunner {
 
   // NOTE: several switching functions share one force evaluation per point. The cache holds forces
   // of the current mode: it is dropped whenever an action may have changed the mode.
+  /// Whether the last step's end is (t, x) with its forces kept (off the rail only).
+  bool step_end_forces_at(double t, const State& x) const {
+    return !model_.mode.on_rail && step_end_forces_.t == t && step_end_forces_.x == x;
+  }
+
   const PointData& point(double t, const State& x) {
     if (cache_.t == t && cache_.x == x) return cache_;
     cache_.t = t;
     cache_.x = x;
     position_and_velocity(t, x, cache_.r_m, cache_.v_rel_m_s);
-    if (!model_.mode.on_rail && step_end_forces_.t == t && step_end_forces_.x == x)
+    if (step_end_forces_at(t, x))
       cache_.f = step_end_forces_.f;
     else
       cache_.f = model_.forces(t, cache_.r_m, cache_.v_rel_m_s);
@@ -885,13 +894,14 @@ class FlightRunner {
       const double ts = next_output_index_ * dt;
       if (ts > t_end || (!inclusive && ts == t_end)) return;
       state_at(ts, xs);
-      emit(make_sample(ts, xs));
+      const Sample sample = make_sample(ts, xs);
+      track_extrema(ts, point(ts, xs), xs[6]);  // NOTE: make_sample has just evaluated the point
+      emit(sample);
       ++next_output_index_;
     }
   }
 
   void emit(const Sample& s) {
-    track_extrema(s);
     if (sink_) {
       sink_->on_sample(s);
     } else if (mission_.output.record_trajectory) {
@@ -902,12 +912,9 @@ class FlightRunner {
   void record(EventKind kind, const std::string& label, double t, const State& x,
               double jettisoned_kg = 0.0) {
     invalidate_point_cache();  // an event's action may have changed the mode
-    if (mission_.output.record_events || builds_summary(kind)) {
+    if (mission_.output.record_events || builds_summary(kind))
       result_.events.push_back({kind, label, make_sample(t, x), jettisoned_kg});
-      track_extrema(result_.events.back().state);
-    } else {
-      track_extrema(t, point(t, x), x[6]);
-    }
+    track_extrema(t, point(t, x), x[6]);
     switch_steering_on(kind, t, x);
   }
 
@@ -946,17 +953,6 @@ class FlightRunner {
     model_.mode.steering_phase = static_cast<int>(next);
     note_jump_in_forces();
     record(EventKind::steering_switch, std::to_string(next), t, x);
-  }
-
-  void track_extrema(const Sample& s) {
-    Summary& m = result_.summary;
-    auto update = [&](Extremum& e, double v) {
-      if (v > e.value) e = {v, s.time_s, s.height_m};
-    };
-    update(m.max_speed_m_s, s.speed_m_s);
-    update(m.max_mach, s.mach);
-    update(m.max_dynamic_pressure_Pa, s.dynamic_pressure_Pa);
-    update(m.max_acceleration_g, s.acceleration_g);
   }
 
   Sample make_sample(double t, const State& x) {

@@ -126,10 +126,8 @@ TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
 }
 
 // OutputSettings::record_events = false keeps only the events the summary is built from; the
-// flight and its summary are the same. NOTE: the maxima see the other events' states through the
-// forces at their points rather than through full samples: Mach, q and the acceleration are the
-// same expressions of the same forces (equal to the bit); the speed is the norm of the same
-// Earth-relative velocity in other axes, equal to its rounding (1e-15 relative).
+// flight and its summary are the same to the bit (the maxima see every event's point through the
+// forces there, recorded or not).
 TEST(CalistoFlight, SummaryOnlyEventsLeaveTheFlightAndItsSummaryAsTheyAre) {
   MissionSettings m = test_missions::calisto();
   m.output.interval_s = 0.0;
@@ -166,6 +164,7 @@ TEST(CalistoFlight, SummaryOnlyEventsLeaveTheFlightAndItsSummaryAsTheyAre) {
   EXPECT_EQ(b.max_dynamic_pressure_Pa.value, a.max_dynamic_pressure_Pa.value);
   EXPECT_EQ(b.max_dynamic_pressure_Pa.time_s, a.max_dynamic_pressure_Pa.time_s);
   EXPECT_EQ(b.max_acceleration_g.value, a.max_acceleration_g.value);
-  EXPECT_NEAR(b.max_speed_m_s.value, a.max_speed_m_s.value, 1e-15 * a.max_speed_m_s.value);
+  EXPECT_EQ(b.max_speed_m_s.value, a.max_speed_m_s.value);
+  EXPECT_EQ(b.max_speed_m_s.time_s, a.max_speed_m_s.time_s);
   EXPECT_EQ(b.final_time_s, a.final_time_s);
 }
