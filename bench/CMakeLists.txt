@@ -6,6 +6,7 @@ target_link_libraries(ascent_bench PRIVATE ascent benchmark::benchmark benchmark
                       ascent_warnings)
 
 add_executable(ascent_study_accuracy study_accuracy.cpp)
+target_include_directories(ascent_study_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(ascent_study_accuracy PRIVATE
                            ASCENT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 target_link_libraries(ascent_study_accuracy PRIVATE ascent ascent_warnings)

@@ -6,15 +6,11 @@
 
 #include "ascent/io/mission_file.hpp"
 #include "ascent/simulation/simulation.hpp"
+#include "support/missions.hpp"
 
 using namespace ascent;
 
 namespace {
-
-void set_tolerance_everywhere(IntegratorSettings& s, double tol) {
-  s.relative_tolerance = s.absolute_tolerance = tol;
-  s.parachute_relative_tolerance = s.parachute_absolute_tolerance = tol;
-}
 
 struct Case {
   const char* file;
@@ -27,7 +23,7 @@ void study(const std::string& dir, const Case& c) {
   MissionSettings ref_settings = base;
   ref_settings.integrator.stepper = StepperKind::dopri5;
   ref_settings.integrator.parachute_stepper = StepperKind::dopri5;
-  set_tolerance_everywhere(ref_settings.integrator, 1e-13);
+  test_missions::set_tolerances_everywhere(ref_settings.integrator, 1e-13);
   const FlightResult ref = simulate(ref_settings);
   std::printf("\n%s (reference: dopri5 at 1e-13, %ld evaluations)\n", c.file,
               ref.statistics.rhs_evaluations);
@@ -54,7 +50,7 @@ void study(const std::string& dir, const Case& c) {
       MissionSettings m = base;
       m.integrator.stepper = scheme.stepper;
       m.integrator.parachute_stepper = scheme.parachute_stepper;
-      set_tolerance_everywhere(m.integrator, tol);
+      test_missions::set_tolerances_everywhere(m.integrator, tol);
       const FlightResult r = simulate(m);
       const char* name = scheme.name;
       if (c.orbital) {

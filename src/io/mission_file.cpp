@@ -648,8 +648,6 @@ Columns columns_of(const NumericTable& table, const std::vector<Column>& columns
   return out;
 }
 
-/// A tabulated quantity given as `key` (a constant number when `constant_ok`, or inline rows) or
-/// as `file_key` (a CSV file); nothing when neither is given. columns[0] is the abscissa.
 /// What identifies a data file's columns as read: the file, the header mode, each column's name,
 /// range and scale.
 std::string columns_cache_key(const fs::path& file, const std::vector<Column>& columns,
@@ -660,6 +658,8 @@ std::string columns_cache_key(const fs::path& file, const std::vector<Column>& c
   return key;
 }
 
+/// A tabulated quantity given as `key` (a constant number when `constant_ok`, or inline rows) or
+/// as `file_key` (a CSV file); nothing when neither is given. columns[0] is the abscissa.
 std::optional<Columns> read_rows(Table& t, std::string_view key, std::string_view file_key,
                                  const std::vector<Column>& columns, HeaderMode header,
                                  bool constant_ok) {

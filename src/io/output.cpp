@@ -4,11 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdarg>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <system_error>
+#include <utility>
 
 #include "ascent/io/number_text.hpp"
 
@@ -94,19 +94,10 @@ void append_header(std::string& out, const std::vector<std::string>& columns) {
   throw InputError(file, 0, 0, "cannot write file: " + file.string());
 }
 
-/// Writes `text` to `file` in one go (truncating it), throwing InputError on any failure.
-void write_file(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) cannot_write(file);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) cannot_write(file);
-}
-
-/// Writes a file piece by piece: text() collects the next piece, written out once it holds
-/// kPiece characters, so that a long file passes through one small buffer. Throws InputError on any
-/// failure.
-/// NOTE: a whole file built in memory first touches a page per 4 KiB, at about 10 µs a fault on
+/// Writes a file (truncating it), whole or piece by piece: text() collects the next piece, written
+/// out by write_if_full() once it holds kPiece characters, so that a long file passes through one
+/// small buffer, and by close(). Throws InputError on any failure.
+/// NOTE: a whole file built in memory first touches a page per 4 KiB, at about 11 µs a fault on
 /// the virtual machine the benchmarks ran on (the ground track's 140 KB took 1.2 ms).
 class PieceWriter {
  public:
@@ -115,7 +106,6 @@ class PieceWriter {
   explicit PieceWriter(const std::filesystem::path& file)
       : file_(file), out_(std::fopen(file.c_str(), "wb")) {
     if (!out_) cannot_write(file_);
-    text_.reserve(kPiece + 4096);
   }
   std::string& text() { return text_; }
   /// Writes the piece out once it is long enough.
@@ -129,9 +119,6 @@ class PieceWriter {
   }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const noexcept { std::fclose(f); }
-  };
   void write() {
     if (std::fwrite(text_.data(), 1, text_.size(), out_.get()) != text_.size()) cannot_write(file_);
     text_.clear();
@@ -141,6 +128,13 @@ class PieceWriter {
   std::unique_ptr<std::FILE, FileCloser> out_;
   std::string text_;
 };
+
+/// Writes `text` to `file` in one go (truncating it), throwing InputError on any failure.
+void write_file(const std::filesystem::path& file, std::string text) {
+  PieceWriter writer(file);
+  writer.text() = std::move(text);
+  writer.close();
+}
 
 // ---- text helpers ---------------------------------------------------------------------------
 
@@ -339,7 +333,7 @@ void write_events_csv(const std::filesystem::path& file, const std::vector<Event
     append_number(text, e.jettisoned_mass_kg);
     text += '\n';
   }
-  write_file(file, text);
+  write_file(file, std::move(text));
 }
 
 // ---- summary.json ---------------------------------------------------------------------------
@@ -455,24 +449,24 @@ void write_ground_track_kml(const std::filesystem::path& file, const MissionSett
                             const std::vector<TrackPoint>& trajectory,
                             const std::vector<EventRecord>& events) {
   const auto earlier = [](const TrackPoint& a, const TrackPoint& b) { return a.time_s < b.time_s; };
-  const bool events_in_order = std::is_sorted(
-      events.begin(), events.end(),
-      [](const EventRecord& a, const EventRecord& b) { return a.state.time_s < b.state.time_s; });
-  if (!std::is_sorted(trajectory.begin(), trajectory.end(), earlier) || !events_in_order) {
+  const auto event_earlier = [](const EventRecord& a, const EventRecord& b) {
+    return a.state.time_s < b.state.time_s;
+  };
+  if (!std::is_sorted(trajectory.begin(), trajectory.end(), earlier) ||
+      !std::is_sorted(events.begin(), events.end(), event_earlier)) {
     // NOTE: a flight makes both in time order; anything else is put in order first (stably, so
     // that at equal times the events still come after the sample, in their own order).
     std::vector<TrackPoint> sorted = trajectory;
     std::stable_sort(sorted.begin(), sorted.end(), earlier);
     std::vector<EventRecord> sorted_events = events;
-    std::stable_sort(
-        sorted_events.begin(), sorted_events.end(),
-        [](const EventRecord& a, const EventRecord& b) { return a.state.time_s < b.state.time_s; });
+    std::stable_sort(sorted_events.begin(), sorted_events.end(), event_earlier);
     write_ground_track_kml(file, mission, sorted, sorted_events);
     return;
   }
 
   PieceWriter writer(file);
   std::string& k = writer.text();
+  k.reserve(PieceWriter::kPiece + 4096);
   k += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   k += "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n";
   k += "<Document>\n";

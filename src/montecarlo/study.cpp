@@ -421,7 +421,7 @@ std::string fly(const io::MissionDocument& doc, io::MissionDocument::Workspace& 
     MissionSettings m = index == 0 ? doc.nominal() : doc.read(inputs, workspace);
     m.output.record_trajectory = false;
     m.output.record_events = false;
-    m.output.interval_s = 0.0;  // summary outputs only: events and integrator sub-samples
+    m.output.interval_s = 0.0;  // summary outputs only: no time history, the summary's events
     const FlightResult r = simulate(m);
     outcomes_of(r, frame, out);
     ok = true;

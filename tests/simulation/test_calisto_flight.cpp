@@ -66,11 +66,6 @@ TEST(CalistoFlight, EventsSamplesMassAndLandingAreConsistent) {
 
 namespace {
 
-void set_tolerances_everywhere(IntegratorSettings& s, double tolerance) {
-  s.relative_tolerance = s.absolute_tolerance = tolerance;
-  s.parachute_relative_tolerance = s.parachute_absolute_tolerance = tolerance;
-}
-
 // Both flights reach the same apogee bit for bit, and a lands within 2 cm of the reference. NOTE:
 // the reference (all-DOPRI5 at 1e-11) is itself within 4e-6 m of the 1e-13 one; what the bound
 // holds to is the default parachute tolerance's own error, 7.2 mm measured (docs/performance.md),
@@ -95,7 +90,7 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   MissionSettings explicit_only = m;
   explicit_only.integrator.parachute_stepper = explicit_only.integrator.stepper;
   MissionSettings reference = explicit_only;
-  set_tolerances_everywhere(reference.integrator, 1e-11);
+  test_missions::set_tolerances_everywhere(reference.integrator, 1e-11);
   const FlightResult r = simulate(m), e = simulate(explicit_only), ref = simulate(reference);
   expect_same_ascent_and_landing_near(r, e, ref);
   ASSERT_TRUE(r.summary.impact && ref.summary.impact);
@@ -118,7 +113,7 @@ TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
   tight.integrator.parachute_relative_tolerance = m.integrator.relative_tolerance;
   tight.integrator.parachute_absolute_tolerance = m.integrator.absolute_tolerance;
   MissionSettings reference = m;
-  set_tolerances_everywhere(reference.integrator, 1e-11);
+  test_missions::set_tolerances_everywhere(reference.integrator, 1e-11);
   const FlightResult r = simulate(m), t = simulate(tight), ref = simulate(reference);
   expect_same_ascent_and_landing_near(r, t, ref);
   expect_same_ascent_and_landing_near(t, r, ref);

@@ -54,4 +54,10 @@ inline MissionSettings calisto() {
   return m;
 }
 
+/// One tolerance, relative and absolute, for the whole flight: the ascent's and the parachutes'.
+inline void set_tolerances_everywhere(IntegratorSettings& s, double tolerance) {
+  s.relative_tolerance = s.absolute_tolerance = tolerance;
+  s.parachute_relative_tolerance = s.parachute_absolute_tolerance = tolerance;
+}
+
 }  // namespace ascent::test_missions

@@ -22,6 +22,11 @@
 
 namespace ascent::io {
 
+/// Closes the std::FILE a std::unique_ptr owns.
+struct FileCloser {
+  void operator()(std::FILE* f) const noexcept { std::fclose(f); }
+};
+
 /// The trajectory.csv column names, in file order (events.csv has "event", "label", these, then
 /// "jettisoned_mass_kg").
 const std::vector<std::string>& trajectory_columns();
@@ -47,9 +52,6 @@ class TrajectoryCsvWriter : public SampleSink {
   long rows() const noexcept { return rows_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const noexcept { std::fclose(f); }
-  };
   void fail() const;
 
   std::filesystem::path file_;
