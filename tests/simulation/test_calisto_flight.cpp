@@ -14,12 +14,15 @@ using namespace ascent;
 //  - Events: the sequence of the mission (docs/outputs.md), times non-decreasing.
 //  - Samples at t = k·0.1 s exactly (the dense output's grid), up to the impact.
 //  - Mass: non-increasing and, from burnout on, the dry mass reached there, both to the dense
-//    output's rounding (3.6e-15 kg measured; bound 1e-12 kg). That mass is the structure
-//    (14.426 kg) and the motor's case (1.815 kg): the mass flow, proportional to the
-//    piecewise-linear thrust whose nodes the steps land on, integrates to the propellant mass to
-//    rounding (bound 1e-9 kg).
-//  - Impact: the height crossing located to 1e-10 s at 5.2 m/s, so the height above launch is
-//    within 1e-6 m of zero (5e-10 m expected, a margin for the interpolant's own error).
+//    output's rounding: a few ulps of 16 kg (3.6e-15 kg, one ulp, measured; bound 1e-13 kg). That
+//    mass is the structure (14.426 kg) and the motor's case (1.815 kg): the mass flow follows the
+//    piecewise-linear thrust, whose nodes the steps land on, and DOPRI5 integrates a linear
+//    function exactly, so what is left is the rounding of 32 steps (3.6e-15 kg measured; bound
+//    1e-12 kg).
+//  - Impact: the height crossing located to 1e-10 s at 5.2 m/s on the dense output, and the
+//    impact state is that output: its height above launch is within 5e-10 m of zero, plus the
+//    geodetic conversion's rounding, an ulp of the 6.4e6 m coordinates (9e-10 m): bound 2e-9 m
+//    (1.1e-10 m measured).
 TEST(CalistoFlight, EventsSamplesMassAndLandingAreConsistent) {
   const MissionSettings m = test_missions::calisto();
   const FlightResult r = simulate(m);
@@ -48,19 +51,19 @@ TEST(CalistoFlight, EventsSamplesMassAndLandingAreConsistent) {
   ASSERT_GT(r.trajectory.size(), 3000u);
   const double burnout_s = r.summary.burnouts.at(0).state.time_s;
   const double dry_kg = r.summary.burnouts.at(0).state.mass_kg;
-  EXPECT_NEAR(dry_kg, 14.426 + 1.815, 1e-9);
+  EXPECT_NEAR(dry_kg, 14.426 + 1.815, 1e-12);
   for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
     const Sample& s = r.trajectory[k];
     ASSERT_EQ(s.time_s, static_cast<double>(k) * m.output.interval_s) << k;
     ASSERT_LE(s.time_s, impact.time_s) << k;
     if (k > 0) {
-      ASSERT_LE(s.mass_kg, r.trajectory[k - 1].mass_kg + 1e-12) << k;
+      ASSERT_LE(s.mass_kg, r.trajectory[k - 1].mass_kg + 1e-13) << k;
     }
     if (s.time_s > burnout_s) {
-      ASSERT_NEAR(s.mass_kg, dry_kg, 1e-12) << k;
+      ASSERT_NEAR(s.mass_kg, dry_kg, 1e-13) << k;
     }
   }
-  EXPECT_NEAR(impact.height_above_launch_m, 0.0, 1e-6);
+  EXPECT_NEAR(impact.height_above_launch_m, 0.0, 2e-9);
   EXPECT_LT(impact.height_rate_m_s, 0.0);
 }
 
