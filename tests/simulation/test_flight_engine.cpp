@@ -256,8 +256,9 @@ TEST(FlightEngine, StepperAgreementOnATypicalFlight) {
   // ROS34PW2 as the stepper of the whole flight, the rail included (where its W, the flight
   // model's own Jacobian, leaves the forces out): 3rd order, so at 1e-10. NOTE: the bounds are
   // what that tolerance lets one step make on the ICP coordinates, 1e-10 × 6.4e6 m = 6.4e-4 m
-  // (the same as RKF 7(8)'s above), and, for the rail-exit speed, some 20 steps of 1e-10 of the
-  // 410 m/s ICP velocity there (4e-8 m/s each); measured 1.3e-6 m, 7.6e-8 m/s and 6.3e-7 m.
+  // (the same as RKF 7(8)'s above), and, for the rail-exit speed, 1e-10 of the 410 m/s ICP
+  // velocity there (4e-8 m/s) for each step on the rail, with room for 25 of them; measured
+  // 1.3e-6 m, 7.6e-8 m/s and 6.3e-7 m.
   m.integrator.stepper = m.integrator.parachute_stepper = StepperKind::ros34pw2;
   m.integrator.relative_tolerance = m.integrator.absolute_tolerance = 1e-10;
   const FlightResult ros = simulate(m);
