@@ -190,13 +190,17 @@ class DataCache {
     store.emplace(key, value);
     return value;
   }
-  bool checked(const fs::path& file) {
+  /// The path a data file's name (as written in the mission file) resolved to, once the file
+  /// was found readable; nothing before.
+  std::optional<fs::path> checked_file(std::string_view name) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    return checked_.count(file.string()) > 0;
+    const auto it = checked_.find(name);
+    if (it == checked_.end()) return std::nullopt;
+    return it->second;
   }
-  void mark_checked(const fs::path& file) {
+  void mark_checked(std::string_view name, const fs::path& file) {
     const std::lock_guard<std::mutex> lock(mutex_);
-    checked_.insert(file.string());
+    checked_.emplace(std::string(name), file);
   }
 
   std::map<std::string, RaspMotor> rasp;
@@ -207,14 +211,25 @@ class DataCache {
 
  private:
   std::mutex mutex_;
-  std::set<std::string> checked_;
+  // NOTE: by name, since one cache serves one mission file (names resolve against its folder):
+  // resolving a name again cost a Monte Carlo sample's read a tenth of its time.
+  std::map<std::string, fs::path, std::less<>> checked_;
+};
+
+/// How much of a document a read checks.
+enum class Checks {
+  all,
+  /// Values only: the document's tables and keys are those of one already read in full (a Monte
+  /// Carlo sample's copy, in which only numbers change), so unknown keys, and keys that do not
+  /// apply, are not looked for again.
+  values,
 };
 
 /// The mission file being read: where messages point and where data files are found.
 class Source {
  public:
-  explicit Source(fs::path file, DataCache* cache = nullptr)
-      : file_(std::move(file)), folder_(file_.parent_path()), cache_(cache) {}
+  explicit Source(fs::path file, DataCache* cache = nullptr, Checks checks = Checks::all)
+      : file_(std::move(file)), folder_(file_.parent_path()), cache_(cache), checks_(checks) {}
 
   [[noreturn]] void fail(Location at, const std::string& message) const {
     throw InputError(file_, at.line, at.column, message);
@@ -228,11 +243,13 @@ class Source {
   }
   const fs::path& file() const { return file_; }
   DataCache* cache() const { return cache_; }
+  bool checks_keys() const { return checks_ == Checks::all; }
 
  private:
   fs::path file_;
   fs::path folder_;
   DataCache* cache_;
+  Checks checks_;
 };
 
 /// Runs f; a DomainError thrown by a model becomes an InputError at `at`.
@@ -245,20 +262,21 @@ decltype(auto) guarded(const Source& source, Location at, F&& f) {
   }
 }
 
-/// A number from a TOML node (integer or floating point), finite, in range. `what` names it.
-double number_of(const Source& source, const toml::node& n, const std::string& what,
-                 const Range& range) {
+/// A number from a TOML node (integer or floating point), finite, in range. `what()` names it.
+// NOTE: the name is formed only for a message: a Monte Carlo sample reads some 40 numbers.
+template <class What>
+double number_of(const Source& source, const toml::node& n, What what, const Range& range) {
   double v = 0.0;
   if (const auto* i = n.as_integer())
     v = static_cast<double>(i->get());
   else if (const auto* f = n.as_floating_point())
     v = f->get();
   else
-    source.fail(n, "expected a number for " + what + ", found " + type_name(n));
+    source.fail(n, "expected a number for " + what() + ", found " + type_name(n));
   if (!std::isfinite(v))
-    source.fail(n, "expected a finite number for " + what + ", found " + format_number(v));
+    source.fail(n, "expected a finite number for " + what() + ", found " + format_number(v));
   if (!range.contains(v))
-    source.fail(n, what + " must be " + range.text() + ", found " + format_number(v));
+    source.fail(n, what() + " must be " + range.text() + ", found " + format_number(v));
   return v;
 }
 
@@ -281,6 +299,7 @@ class Table {
         path_(std::move(path)),
         array_(array),
         keys_(std::move(keys)) {
+    if (!source.checks_keys()) return;
     used_.reserve(table.size());
     reject_unknown_keys();
   }
@@ -300,7 +319,7 @@ class Table {
     if (it == table_->end()) return nullptr;
     // NOTE: a view of the table's own key, which outlives this cursor (a copy cost an allocation
     // per key and Monte Carlo sample).
-    used_.push_back(it->first.str());
+    if (source_->checks_keys()) used_.push_back(it->first.str());
     return &it->second;
   }
   Location value_at(std::string_view key) const {
@@ -324,7 +343,8 @@ class Table {
   std::optional<double> number(std::string_view key, const Range& range = kAnyValue) {
     const toml::node* n = get(key);
     if (n == nullptr) return std::nullopt;
-    return number_of(*source_, *n, in_quotes(key), range);
+    return number_of(
+        *source_, *n, [key] { return in_quotes(key); }, range);
   }
   double number_or(std::string_view key, double fallback, const Range& range = kAnyValue) {
     return number(key, range).value_or(fallback);
@@ -358,12 +378,18 @@ class Table {
   }
 
   std::optional<std::string> string(std::string_view key) {
+    const std::optional<std::string_view> s = text(key);
+    if (!s) return std::nullopt;
+    return std::string(*s);
+  }
+  /// string(key), viewed in the document.
+  std::optional<std::string_view> text(std::string_view key) {
     const toml::node* n = get(key);
     if (n == nullptr) return std::nullopt;
     const auto* s = n->as_string();
     if (s == nullptr)
       source_->fail(*n, "expected a string for " + in_quotes(key) + ", found " + type_name(*n));
-    return s->get();
+    return std::string_view(s->get());
   }
   std::string string_or(std::string_view key, const std::string& fallback) {
     return string(key).value_or(fallback);
@@ -413,7 +439,8 @@ class Table {
                   (a == nullptr ? type_name(*n) : "an array of " + std::to_string(a->size())));
     Vec3 v;
     for (std::size_t i = 0; i < 3; ++i)
-      v[static_cast<Eigen::Index>(i)] = number_of(*source_, *a->get(i), in_quotes(key), kAnyValue);
+      v[static_cast<Eigen::Index>(i)] = number_of(
+          *source_, *a->get(i), [key] { return in_quotes(key); }, kAnyValue);
     return v;
   }
   Vec3 required_vector3(std::string_view key) {
@@ -464,11 +491,12 @@ class Table {
   /// A data file named by `key`, resolved against the mission file's folder; it must exist and
   /// be readable.
   std::optional<fs::path> data_file(std::string_view key) {
-    const std::optional<std::string> name = string(key);
+    const std::optional<std::string_view> name = text(key);
     if (!name) return std::nullopt;
     if (name->empty()) fail_at(key, "empty file name for " + in_quotes(key));
-    const fs::path path = source_->resolve(*name);
-    if (source_->cache() != nullptr && source_->cache()->checked(path)) return path;
+    if (source_->cache() != nullptr)
+      if (std::optional<fs::path> checked = source_->cache()->checked_file(*name)) return checked;
+    const fs::path path = source_->resolve(std::string(*name));
     const std::string what =
         "cannot open data file " + in_quotes(*name) + " named by " + in_quotes(key);
     std::error_code ec;
@@ -478,7 +506,7 @@ class Table {
     if (fs::is_directory(status)) fail_at(key, what + ": it is a directory");
     std::ifstream probe(path, std::ios::binary);
     if (!probe) fail_at(key, what + ": not readable");
-    if (source_->cache() != nullptr) source_->cache()->mark_checked(path);
+    if (source_->cache() != nullptr) source_->cache()->mark_checked(*name, path);
     return path;
   }
 
@@ -498,16 +526,19 @@ class Table {
                                     " in " + name());
   }
 
-  /// Rejects any key of the table that was not read: valid here, but not with `context` (e.g.
-  /// model = "us76").
-  void finish(const std::string& context) const {
-    const auto unused = first_key_where([&](const std::string& key) {
-      return std::find(used_.begin(), used_.end(), key) == used_.end();
+  /// Rejects any key of the table that was not read: valid here, but not with the choice
+  /// `key` = "value" (e.g. model = "us76") when one is named.
+  void finish(std::string_view key = {}, std::string_view value = {}) const {
+    if (!source_->checks_keys()) return;
+    const auto unused = first_key_where([&](const std::string& k) {
+      return std::find(used_.begin(), used_.end(), k) == used_.end();
     });
     if (unused)
-      source_->fail(key_at(*unused),
-                    describe(*unused, false) + " in " + name() + " does not apply" +
-                        (context.empty() ? std::string(" here") : " with " + context));
+      source_->fail(
+          key_at(*unused),
+          describe(*unused, false) + " in " + name() + " does not apply" +
+              (key.empty() ? std::string(" here")
+                           : " with " + std::string(key) + " = " + in_double_quotes(value)));
   }
 
  private:
@@ -600,7 +631,8 @@ Columns rows_inline(const Source& source, const toml::array& array, std::string_
                                                : "an array of " + std::to_string(row->size())));
     std::vector<double> values;
     for (std::size_t j = 0; j < columns.size(); ++j)
-      values.push_back(number_of(source, *row->get(j), columns[j].name, columns[j].range));
+      values.push_back(number_of(
+          source, *row->get(j), [&] { return columns[j].name; }, columns[j].range));
     if (!rows.empty() && !(values[0] > rows.back()[0]))
       source.fail(*row->get(0), columns[0].name + " must be strictly increasing in " +
                                     in_quotes(key) + ": " + format_number(values[0]) +
@@ -677,7 +709,8 @@ std::optional<Columns> read_rows(Table& t, std::string_view key, std::string_vie
   const toml::node* n = t.get(key);
   if (n == nullptr) return std::nullopt;
   if (constant_ok && (n->is_integer() || n->is_floating_point())) {
-    const double v = number_of(t.source(), *n, in_quotes(key), columns[1].range);
+    const double v = number_of(
+        t.source(), *n, [key] { return in_quotes(key); }, columns[1].range);
     return Columns{{0.0}, {v * columns[1].scale}};
   }
   const auto* array = n->as_array();
@@ -803,7 +836,7 @@ PlanetModel read_planet(Table& root, MissionSettings& m) {
                "gravitation = \"zonal\" needs a round planet: model = \"flat_earth\" takes "
                "\"uniform\" or \"inverse_square\"");
   guarded(root.source(), t->location(), [&] { p.validate(); });
-  t->finish("model = " + in_double_quotes(name));
+  t->finish("model", name);
   m.planet = p;
   m.gravitation = gravitation;
   return model;
@@ -855,7 +888,7 @@ void read_atmosphere(Table& root, PlanetModel planet, MissionSettings& m) {
     }
   }
   m.atmosphere = guarded(root.source(), t->location(), [&] { return Atmosphere(model, scale); });
-  t->finish("model = " + in_double_quotes(name));
+  t->finish("model", name);
 }
 
 void read_wind(Table& root, MissionSettings& m) {
@@ -884,7 +917,7 @@ void read_wind(Table& root, MissionSettings& m) {
     });
   }
   m.wind = guarded(root.source(), t->location(), [&] { return Wind(model); });
-  t->finish("model = " + in_double_quotes(name));
+  t->finish("model", name);
 }
 
 Geodetic read_geodetic(Table& t) {
@@ -903,7 +936,7 @@ void read_launch(Table& t, MissionSettings& m) {
   l.rail_length_m = t.number_or("rail_length_m", 0.0, kNonNegative);
   l.rail_elevation_rad = t.angle_or("rail_elevation_deg", 90.0, {0.0, 90.0, true, false});
   l.rail_azimuth_rad = t.angle_or("rail_azimuth_deg", 0.0, kAzimuth);
-  t.finish("");
+  t.finish();
   m.launch = l;
 }
 
@@ -978,7 +1011,7 @@ void read_free_start(Table& t, MissionSettings& m) {
       break;
     }
   }
-  t.finish("kind = " + in_double_quotes(name));
+  t.finish("kind", name);
   m.free_start = f;
 }
 
@@ -1029,7 +1062,7 @@ void read_aerodynamics(Table& t, Aerodynamics& a) {
   a.cy =
       read_profile(t, "cy", "cy_file", mach, {"cy"}, HeaderMode::optional).value_or(LinearTable());
   a.drag_scale = t.number_or("drag_scale", 1.0, kNonNegative);
-  t.finish("");
+  t.finish();
 }
 
 bool has_extension(const fs::path& p, std::string_view ext) {
@@ -1118,7 +1151,7 @@ PropulsionUnitSettings read_motor(Table& t, std::size_t index) {
   u.name = t.string_or("name", u.name);
   // The unit's own checks (a zero total impulse, an engine that never burns out, …).
   guarded(t.source(), check_at, [&] { (void)PropulsionUnit(u); });
-  t.finish("type = " + in_double_quotes(type_name_));
+  t.finish("type", type_name_);
   return u;
 }
 
@@ -1138,7 +1171,7 @@ StageSettings read_stage(Table& t, std::size_t index) {
                           "vacuum_thrust_N", "vacuum_isp_s", "nozzle_exit_area_m2", "throttle",
                           "throttle_file", "cutoff_time_s"});
   for (std::size_t i = 0; i < motors.size(); ++i) s.units.push_back(read_motor(motors[i], i));
-  t.finish("");
+  t.finish();
   return s;
 }
 
@@ -1158,7 +1191,7 @@ ParachuteSettings read_parachute(Table& t, std::size_t index) {
   else if (trigger == ParachuteTrigger::time)
     p.value = t.required_number("time_s", kNonNegative);
   p.lag_s = t.number_or("lag_s", 0.0, kNonNegative);
-  t.finish("deploy = " + in_double_quotes(name));
+  t.finish("deploy", name);
   return p;
 }
 
@@ -1190,7 +1223,7 @@ void read_vehicle(Table& root, MissionSettings& m) {
   for (std::size_t i = 0; i < chutes.size(); ++i)
     v.parachutes.push_back(read_parachute(chutes[i], i));
   guarded(root.source(), t.location(), [&] { v.validate(); });
-  t.finish("");
+  t.finish();
 }
 
 // ---- steering, integration, end, output
@@ -1253,7 +1286,7 @@ void read_steering(Table& root, MissionSettings& m) {
       angle_table("elevation_deg", "elevation_file", kElevation, phase.elevation_rad);
       angle_table("azimuth_deg", "azimuth_file", kAzimuth, phase.azimuth_rad);
     }
-    p.finish("mode = " + in_double_quotes(name));
+    p.finish("mode", name);
     m.steering.phases.push_back(std::move(phase));
   }
 }
@@ -1296,7 +1329,7 @@ void read_integration(Table& root, MissionSettings& m) {
   s.event_max_check_s = t->number_or("event_max_check_s", s.event_max_check_s, kPositive);
   s.event_time_tolerance_s =
       t->number_or("event_time_tolerance_s", s.event_time_tolerance_s, kPositive);
-  t->finish("");
+  t->finish();
 }
 
 void read_end(Table& root, MissionSettings& m) {
@@ -1324,7 +1357,7 @@ void read_end(Table& root, MissionSettings& m) {
                             : t->required_number("insertion_height_m");
     e.stop_at_insertion = t->boolean_or("stop_at_insertion", e.stop_at_insertion);
   }
-  t->finish("insertion = " + in_double_quotes(name));
+  t->finish("insertion", name);
 }
 
 void read_output(Table& root, MissionSettings& m) {
@@ -1334,7 +1367,7 @@ void read_output(Table& root, MissionSettings& m) {
   m.output.interval_s = t->number_or("interval_s", m.output.interval_s, kNonNegative);
   m.output.record_trajectory = t->boolean_or("record_trajectory", m.output.record_trajectory);
   m.output.record_events = t->boolean_or("record_events", m.output.record_events);
-  t->finish("");
+  t->finish();
 }
 
 toml::table parse_document(const Source& source) {
@@ -1539,7 +1572,7 @@ std::vector<Dispersion> read_dispersions(const Source& source, const toml::table
         t.fail_at("low", "[low, high] holds no probability of the normal law (mean " +
                              format_number(d.mean) + ", sigma " + format_number(d.sigma) + ")");
     }
-    t.finish("law = " + in_double_quotes(name));
+    t.finish("law", name);
     out.push_back(std::move(d));
   }
   std::sort(out.begin(), out.end(),
@@ -1569,7 +1602,7 @@ MissionSettings read_document(const Source& source, const toml::table& document,
   if (std::optional<Table> t = root.table("mission", {"name", "description"})) {
     m.name = t->string_or("name", m.name);
     (void)t->string("description");  // free text for people, checked to be a string
-    t->finish("");
+    t->finish();
   }
   const PlanetModel planet = read_planet(root, m);
   read_atmosphere(root, planet, m);
@@ -1587,7 +1620,7 @@ MissionSettings read_document(const Source& source, const toml::table& document,
     if (dispersions != nullptr)
       *dispersions = read_dispersions(source, *dispersion_node->as_table());
   }
-  root.finish("");
+  root.finish();
   return m;
 }
 
@@ -1691,7 +1724,7 @@ MissionSettings MissionDocument::read(const std::vector<double>& values,
   // with this sample's values, whatever samples it served before.
   toml::table& document = workspace.impl_->document;
   for (std::size_t i = 0; i < values.size(); ++i) set_number(document, d.paths[i], values[i]);
-  return read_document(Source(d.file, &d.cache), document, nullptr);
+  return read_document(Source(d.file, &d.cache, Checks::values), document, nullptr);
 }
 
 }  // namespace ascent::io
