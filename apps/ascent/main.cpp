@@ -40,7 +40,7 @@ int run_atmosphere(const std::string& model, double from_m, double to_m, double 
     const double h = from_m + static_cast<double>(i) * step_m;
     const ascent::AtmosphereState s = atmosphere.at(h);
     std::printf("%12.1f %13.4f %14.6e %14.6e %12.4f %14.6e\n", h, s.temperature_K, s.pressure_Pa,
-                s.density_kg_m3, s.speed_of_sound_m_s, s.dynamic_viscosity_Pa_s);
+                s.density_kg_m3, s.speed_of_sound_m_s, s.dynamic_viscosity_Pa_s());
   }
   return 0;
 }

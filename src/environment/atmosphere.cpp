@@ -375,7 +375,6 @@ AtmosphereState Us1976Atmosphere::at(double geometric_height_m) const {
     s.speed_of_sound_m_s = std::sqrt(kGamma * std::exp(t.ln_pressure[Tables::kGridSize - 1] -
                                                        t.ln_density[Tables::kGridSize - 1]));
   }
-  s.dynamic_viscosity_Pa_s = sutherland_viscosity(s.temperature_K);
   return s;
 }
 
@@ -410,7 +409,6 @@ AtmosphereState ExponentialAtmosphere::at(double height_m) const {
   s.temperature_K = temperature_K;
   s.pressure_Pa = s.density_kg_m3 * kAirGasConstant * temperature_K;
   s.speed_of_sound_m_s = speed_of_sound(temperature_K);
-  s.dynamic_viscosity_Pa_s = sutherland_viscosity(temperature_K);
   return s;
 }
 
@@ -502,7 +500,6 @@ AtmosphereState TabulatedAtmosphere::at(double height_m) const {
     s.density_kg_m3 = density_kg_m3_[i - 1] * std::exp(w * (ln_density_[i] - ln_density_[i - 1]));
   }
   s.speed_of_sound_m_s = speed_of_sound(s.temperature_K);
-  s.dynamic_viscosity_Pa_s = sutherland_viscosity(s.temperature_K);
   return s;
 }
 

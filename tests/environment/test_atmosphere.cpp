@@ -123,7 +123,7 @@ TEST(AtmosphereUs1976, SeaLevelSpeedOfSoundAndViscosity) {
   // Table III at sea level: C_s = 340.294 m/s, mu = 1.7894e-5 N s/m^2.
   const AtmosphereState s = Us1976Atmosphere{}.at(0.0);
   EXPECT_NEAR(s.speed_of_sound_m_s, 340.294, 0.0005);
-  EXPECT_NEAR(s.dynamic_viscosity_Pa_s, 1.7894e-5, 0.00005e-5);
+  EXPECT_NEAR(s.dynamic_viscosity_Pa_s(), 1.7894e-5, 0.00005e-5);
   EXPECT_DOUBLE_EQ(s.temperature_K, 288.15);
   EXPECT_DOUBLE_EQ(s.pressure_Pa, 101325.0);
 }
@@ -144,7 +144,7 @@ TEST(AtmosphereUs1976, TableIIISpeedOfSoundAndViscosityAloft) {
     // NOTE: Table III's 85 km entry was computed with T_M (1.26469e-5 from T_M = 188.893 K); eq. 51
     // as written, and this model, use the kinetic T (0.999694 T_M there), 2.7e-4 lower. Below
     // 80 km the two temperatures coincide and 1e-4 holds.
-    expect_rel(s.dynamic_viscosity_Pa_s, r.mu, r.z > 80000.0 ? 3e-4 : 1e-4,
+    expect_rel(s.dynamic_viscosity_Pa_s(), r.mu, r.z > 80000.0 ? 3e-4 : 1e-4,
                "mu at " + std::to_string(r.z));
     if (r.z > 80000.0) {
       expect_rel(sutherland_viscosity(molecular_temperature(s)), r.mu, 1e-5, "mu(T_M) at 85 km");
@@ -247,7 +247,7 @@ TEST(AtmosphereUs1976, SpeedOfSoundAbove86kmIsSqrtGammaPOverRho) {
     const AtmosphereState s = atm.at(z);
     EXPECT_NEAR(s.speed_of_sound_m_s, std::sqrt(1.4 * s.pressure_Pa / s.density_kg_m3),
                 1e-9 * s.speed_of_sound_m_s);
-    EXPECT_DOUBLE_EQ(s.dynamic_viscosity_Pa_s, sutherland_viscosity(s.temperature_K));
+    EXPECT_DOUBLE_EQ(s.dynamic_viscosity_Pa_s(), sutherland_viscosity(s.temperature_K));
   }
 }
 
@@ -325,7 +325,7 @@ TEST(AtmosphereUs1976, Above1000kmExponentialContinuation) {
     const AtmosphereState s = atm.at(z);
     EXPECT_TRUE(std::isfinite(s.temperature_K) && std::isfinite(s.pressure_Pa) &&
                 std::isfinite(s.density_kg_m3) && std::isfinite(s.speed_of_sound_m_s) &&
-                std::isfinite(s.dynamic_viscosity_Pa_s))
+                std::isfinite(s.dynamic_viscosity_Pa_s()))
         << z;
     EXPECT_GE(s.density_kg_m3, 0.0);
     EXPECT_LE(s.density_kg_m3, prev);
@@ -365,7 +365,7 @@ TEST(AtmosphereUs1976, NeverReturnsNaNOverAWideSweep) {
     ASSERT_TRUE(std::isfinite(s.pressure_Pa) && s.pressure_Pa > 0.0) << z;
     ASSERT_TRUE(std::isfinite(s.density_kg_m3) && s.density_kg_m3 > 0.0) << z;
     ASSERT_TRUE(std::isfinite(s.speed_of_sound_m_s) && s.speed_of_sound_m_s > 0.0) << z;
-    ASSERT_TRUE(std::isfinite(s.dynamic_viscosity_Pa_s) && s.dynamic_viscosity_Pa_s > 0.0) << z;
+    ASSERT_TRUE(std::isfinite(s.dynamic_viscosity_Pa_s()) && s.dynamic_viscosity_Pa_s() > 0.0) << z;
   }
 }
 
@@ -388,7 +388,7 @@ TEST(AtmosphereVacuum, AllZeroNeverNaN) {
     EXPECT_EQ(s.pressure_Pa, 0.0);
     EXPECT_EQ(s.density_kg_m3, 0.0);
     EXPECT_EQ(s.speed_of_sound_m_s, 0.0);
-    EXPECT_EQ(s.dynamic_viscosity_Pa_s, 0.0);
+    EXPECT_EQ(s.dynamic_viscosity_Pa_s(), 0.0);
   }
   EXPECT_THROW(v.at(std::numeric_limits<double>::quiet_NaN()), DomainError);
 }
@@ -401,7 +401,7 @@ TEST(AtmosphereExponential, ClosedForm) {
     EXPECT_DOUBLE_EQ(s.temperature_K, 250.0);
     EXPECT_DOUBLE_EQ(s.pressure_Pa, s.density_kg_m3 * kAirGasConstant * 250.0);
     EXPECT_DOUBLE_EQ(s.speed_of_sound_m_s, std::sqrt(1.4 * kAirGasConstant * 250.0));
-    EXPECT_DOUBLE_EQ(s.dynamic_viscosity_Pa_s, 1.458e-6 * std::pow(250.0, 1.5) / (250.0 + 110.4));
+    EXPECT_DOUBLE_EQ(s.dynamic_viscosity_Pa_s(), 1.458e-6 * std::pow(250.0, 1.5) / (250.0 + 110.4));
   }
   EXPECT_NEAR(e.at(7000.0).density_kg_m3 * std::exp(1.0), 1.2, 1e-15);
   // Defaults: 1.225 kg/m^3, 8500 m, 288.15 K (sea-level p = 101 325 Pa to 2e-5).
@@ -444,7 +444,7 @@ TEST(AtmosphereTabulated, ReproducesItsRowsExactly) {
     EXPECT_EQ(s.pressure_Pa, p[i]);
     EXPECT_EQ(s.density_kg_m3, rho[i]);
     EXPECT_DOUBLE_EQ(s.speed_of_sound_m_s, std::sqrt(1.4 * kAirGasConstant * T[i]));
-    EXPECT_DOUBLE_EQ(s.dynamic_viscosity_Pa_s, sutherland_viscosity(T[i]));
+    EXPECT_DOUBLE_EQ(s.dynamic_viscosity_Pa_s(), sutherland_viscosity(T[i]));
   }
 }
 
@@ -593,7 +593,7 @@ TEST(AtmosphereWrapper, DensityScaleScalesDensityOnly) {
   EXPECT_EQ(s.pressure_Pa, r.pressure_Pa);
   EXPECT_EQ(s.temperature_K, r.temperature_K);
   EXPECT_EQ(s.speed_of_sound_m_s, r.speed_of_sound_m_s);
-  EXPECT_EQ(s.dynamic_viscosity_Pa_s, r.dynamic_viscosity_Pa_s);
+  EXPECT_EQ(s.dynamic_viscosity_Pa_s(), r.dynamic_viscosity_Pa_s());
   const Atmosphere e(ExponentialAtmosphere{}, 0.5);
   EXPECT_DOUBLE_EQ(e.at(0.0).density_kg_m3, 0.6125);
   EXPECT_EQ(Atmosphere(VacuumAtmosphere{}, 2.0).at(100.0).density_kg_m3, 0.0);

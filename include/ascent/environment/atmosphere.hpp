@@ -32,11 +32,14 @@ struct AtmosphereState {
   double pressure_Pa = 0.0;
   double density_kg_m3 = 0.0;
   double speed_of_sound_m_s = 0.0;
-  double dynamic_viscosity_Pa_s = 0.0;
   /// dρ/dz (kg/m⁴, z the geometric height) where the model gives it in closed form (US 1976: the
   /// hydrostatic form below 86 km, the derivative of its ln ρ interpolant above; the exponential
   /// model); NaN where it does not (take a difference of at()).
   double density_gradient_kg_m4 = std::numeric_limits<double>::quiet_NaN();
+  /// Sutherland's law at the temperature, as every model here gives it (Pa·s).
+  /// NOTE: a function, not a field: the flight never needs it, and forming it at every call was
+  /// a square root and a division per right-hand side.
+  double dynamic_viscosity_Pa_s() const;
 };
 
 // Constants of the 1976 standard (Table 2 and section 1.2), used by every model here so that all of
@@ -56,6 +59,10 @@ inline constexpr double kSutherlandConstant = 110.4;  ///< S, K (eq. 51)
 inline double sutherland_viscosity(double temperature_K) {
   return kSutherlandBeta * temperature_K * std::sqrt(temperature_K) /
          (temperature_K + kSutherlandConstant);
+}
+
+inline double AtmosphereState::dynamic_viscosity_Pa_s() const {
+  return sutherland_viscosity(temperature_K);
 }
 
 /// Geopotential height H = r0 z / (r0 + z) in m' for geometric height z in m (eq. 18), z > -r0.
