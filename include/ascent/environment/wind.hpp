@@ -40,6 +40,8 @@ class Wind {
   void set_speed_scale(double scale);
 
   bool is_calm() const { return std::holds_alternative<NoWind>(model_); }
+  /// Whether the wind is the same at every height (none, or a constant one): dw/dh = 0.
+  bool is_uniform() const { return !std::holds_alternative<WindProfile>(model_); }
 
  private:
   std::variant<NoWind, ConstantWind, WindProfile> model_;
