@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -32,6 +34,33 @@ TEST(LinearTable, RejectsNonMonotonicOrMismatched) {
   EXPECT_THROW(LinearTable({0.0, 1.0}, {1.0}), DomainError);
   EXPECT_THROW(LinearTable({}, {}), DomainError);
   EXPECT_THROW(LinearTable({0.0, NAN}, {1, 2}), DomainError);
+}
+
+// Copies share the nodes: each must stay whole when the others go, and a table moved from (a copy,
+// since no move is declared) must still answer as before.
+TEST(LinearTable, CopiesOutliveTheOriginalAndMovedFromTablesStayWhole) {
+  std::vector<double> x, y;
+  for (int i = 0; i < 50; ++i) {
+    x.push_back(0.1 * i);
+    y.push_back(std::sin(0.1 * i));
+  }
+  auto original = std::make_unique<LinearTable>(x, y);
+  const double at = (*original)(1.234);
+  LinearTable copy = *original;
+  LinearTable assigned;
+  EXPECT_TRUE(assigned.empty());
+  assigned = *original;
+  original.reset();
+  EXPECT_EQ(copy(1.234), at);
+  EXPECT_EQ(assigned(1.234), at);
+  EXPECT_EQ(copy.size(), 50u);
+  LinearTable moved_to = std::move(copy);
+  EXPECT_EQ(moved_to(1.234), at);
+  EXPECT_EQ(copy(1.234), at);  // NOLINT(bugprone-use-after-move): the point of the test
+  assigned = assigned;         // self-assignment
+  EXPECT_EQ(assigned(1.234), at);
+  EXPECT_EQ(assigned.x().size(), 50u);
+  EXPECT_EQ(assigned.y()[10], y[10]);
 }
 
 namespace {
