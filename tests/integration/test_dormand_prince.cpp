@@ -1,6 +1,6 @@
 // DormandPrince5 (include/ascent/integration/dormand_prince.hpp) against closed forms and against
 // Boost.Odeint's Dormand–Prince, which it replaces: the order of the method (5) and of its dense
-// output (4, Shampine 1986), and the same controlled solution as Odeint's within rounding.
+// output (4, Shampine 1986), and a controlled solution as good as Odeint's.
 #include <gtest/gtest.h>
 
 #include <boost/numeric/odeint.hpp>
@@ -28,34 +28,49 @@ TEST(DormandPrince, DenseOutputIsAccurateInsideAStep) {
   EXPECT_GT(std::log2(coarse / fine), 4.5);
 }
 
-// The controlled solution agrees with Odeint's dense-output Dormand–Prince (the same tableau and
-// controller), which flew every flight before: the same steps to within a few (step sizes are a
-// sensitive function of rounding; 268 and 268 measured) and the same state at t = 20 s to within
-// one step's tolerance, 1e-9 (6e-11 measured).
+// The controlled solution against Boost.Odeint's Dormand–Prince, which it replaces: the same
+// tableau and controller, except that a step is not lengthened right after a rejection (as in
+// Hairer & Wanner's DOPRI5 code). About as many steps (272 against 268 measured, 17 rejected;
+// bound 3%), and the state at t = 20 s at least as close to a reference flown at 1e-13 as
+// Odeint's (1.6e-8 against 5.1e-8 measured): the global error a tolerance of 1e-9 leaves over
+// some 270 steps, bounded by 1e-7.
 TEST(DormandPrince, AgreesWithOdeint) {
+  namespace odeint = boost::numeric::odeint;
+  const auto fly_odeint = [](double tolerance, int& steps) {
+    auto stepper =
+        odeint::make_dense_output(tolerance, tolerance, 10.0, odeint::runge_kutta_dopri5<Vec2>());
+    long n = 0;
+    DragPendulum f{&n};
+    stepper.initialize(Vec2{1.0, 0.0}, 0.0, 1e-3);
+    steps = 0;
+    while (stepper.current_time() < 20.0) {
+      stepper.do_step(f);
+      ++steps;
+    }
+    Vec2 at20;
+    stepper.calc_state(20.0, at20);
+    return at20;
+  };
+  int reference_steps = 0, theirs_steps = 0;
+  const Vec2 reference = fly_odeint(1e-13, reference_steps);
+  const Vec2 theirs = fly_odeint(1e-9, theirs_steps);
+
   DormandPrince5<2>::Settings s;
   s.absolute_tolerance = s.relative_tolerance = 1e-9;
   s.max_step = 10.0;
   DormandPrince5<2> ours(s);
-  namespace odeint = boost::numeric::odeint;
-  auto theirs = odeint::make_dense_output(1e-9, 1e-9, 10.0, odeint::runge_kutta_dopri5<Vec2>());
   long n = 0;
   DragPendulum f{&n};
   ours.initialize(f, {1.0, 0.0}, 0.0, 1e-3);
-  theirs.initialize(Vec2{1.0, 0.0}, 0.0, 1e-3);
-  int ours_steps = 0, theirs_steps = 0;
+  int ours_steps = 0;
   while (ours.current_time() < 20.0) {
     ours.do_step(f, 20.0);
     ++ours_steps;
   }
-  while (theirs.current_time() < 20.0) {
-    theirs.do_step(f);
-    ++theirs_steps;
-  }
-  Vec2 at20;
-  theirs.calc_state(20.0, at20);
-  EXPECT_NEAR(ours_steps, theirs_steps, 3);
-  EXPECT_LT(distance(ours.current_state(), at20), 1e-9);
+  EXPECT_NEAR(ours_steps, theirs_steps, 0.03 * theirs_steps);
+  const double ours_error = distance(ours.current_state(), reference);
+  EXPECT_LE(ours_error, distance(theirs, reference));
+  EXPECT_LT(ours_error, 1e-7);
 }
 
 TEST(DormandPrince, LandsExactlyOnTheLimit) {

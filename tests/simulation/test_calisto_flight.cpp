@@ -108,8 +108,8 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
 
 // The parachute tolerances (default 1e-4) take over at the first opening, after apogee here: the
 // ascent is the same flight bit for bit as with 1e-7 throughout, the impact point stays within
-// 2 cm of the 1e-11 reference (7.2 mm measured against 1.3 mm; docs/performance.md) and the flight
-// needs fewer evaluations (641 against 1065 measured).
+// 2 cm of the 1e-11 reference (6.5 mm measured against 0.6 mm; docs/performance.md) and the flight
+// needs fewer evaluations (617 against 1035 measured).
 TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings tight = m;

@@ -8,7 +8,8 @@
 // Error control as Boost.Odeint's controlled_runge_kutta, which flew every flight before and whose
 // accuracy-for-cost study chose the defaults: per component |err| ≤ abs + rel (|x| + h |ẋ|), the
 // largest ratio e decides; rejected: h × max(0.9 e^(−1/3), 0.2); accepted with e < 0.5:
-// h × 0.9 max(e, 5⁻⁵)^(−1/5), else h kept; never above the largest step.
+// h × 0.9 max(e, 5⁻⁵)^(−1/5), else h kept; kept too after a rejection in the same step (Hairer,
+// Nørsett & Wanner §II.4); never above the largest step.
 // NOTE: written out rather than taken from Odeint because its generic machinery (resizers, the
 // algebra over seven-element arrays, the dense-output wrapper's state copies) cost about 2 400
 // instructions a step beyond the evaluations, 13% of a Calisto flight; a landing on a limit also
@@ -56,7 +57,10 @@ class DormandPrince5 : public StepEnds<N> {
       if (e <= 1.0) {
         t1_ = landing ? t_limit : t0_ + h;
         double next = h;
-        if (e < 0.5) next = h * 0.9 * std::pow(std::max(e, kMinError), -1.0 / 5.0);
+        // NOTE: not longer right after a rejection (as Hairer & Wanner's DOPRI5 code, and
+        // ROS34PW2 here): across the drag table's kinks the grown step failed again (Calisto's
+        // coast: 9 rejections → 4; 641 → 617 evaluations, docs/performance.md).
+        if (e < 0.5 && rejected == 0) next = h * 0.9 * std::pow(std::max(e, kMinError), -1.0 / 5.0);
         dt_ = std::min(next, control_.max_step);
         return rejected;
       }

@@ -57,15 +57,15 @@ struct IntegratorSettings {
   /// (docs/performance.md).
   StepperKind parachute_stepper = StepperKind::ros34pw2;
   /// NOTE: 1e-7 is the loosest tolerance that keeps Calisto's apogee within 1 cm of a 1e-13
-  /// reference (measured: 5.2 mm; 1.5 cm at 1e-6) and the launcher's semi-major axis within 10 m
-  /// (0.4 m) (docs/performance.md).
+  /// reference (measured: 5.6 mm; 1.5 cm at 1e-6) and the launcher's semi-major axis within 10 m
+  /// (0.2 m) (docs/performance.md).
   double relative_tolerance = 1e-7;
   double absolute_tolerance = 1e-7;  ///< on metres, m/s and kg alike
   /// The tolerances from the first parachute's opening on, whatever the stepper.
   /// NOTE: the impact point is asked to within 1 m, the apogee to within 1 cm. The impact error
-  /// grows with the tolerance under the parachutes (Calisto: 1.7 mm at 1e-5, 7.2 mm at 1e-4,
-  /// 3.8 cm at 1e-3; the VSB-30 0.21–0.17 m, its ascent's error): 1e-4 keeps a margin of over a
-  /// hundred and needs 40% fewer evaluations of Calisto's whole flight than 1e-7 (1065 → 641;
+  /// grows with the tolerance under the parachutes (Calisto: 1.1 mm at 1e-5, 6.5 mm at 1e-4,
+  /// 3.8 cm at 1e-3; the VSB-30 0.52–0.55 m, its ascent's error): 1e-4 keeps a margin of over a
+  /// hundred and needs 40% fewer evaluations of Calisto's whole flight than 1e-7 (1035 → 617;
   /// docs/performance.md).
   double parachute_relative_tolerance = 1e-4;
   double parachute_absolute_tolerance = 1e-4;  ///< on metres, m/s and kg alike
@@ -74,9 +74,9 @@ struct IntegratorSettings {
   double initial_step_s = 0.0;
   /// NOTE: events are still sampled every event_max_check_s within a long step, and every
   /// discontinuity in time is landed on, so this only caps what the error control allows: at 30 s
-  /// (against 10 s) Calisto needs 641 evaluations instead of 721, the VSB-30 1444 instead of 1652
-  /// and the launcher 720 instead of 804, and the results move by 6 µm (Calisto's impact point),
-  /// 2.8 mm (the VSB-30's apogee) and 1.4 mm (the launcher's).
+  /// (against 10 s) Calisto needs 617 evaluations instead of 697, the VSB-30 1384 instead of 1580
+  /// and the launcher 702 instead of 798, and the results move by 0.6 mm (Calisto's impact point),
+  /// 2.8 mm (the VSB-30's apogee) and 1.0 mm (the launcher's).
   double max_step_s = 30.0;
   double fixed_step_s = 0.01;  ///< rk4 only
   /// Sub-intervals per step in which every switching function is sampled, so that an event that
