@@ -1521,7 +1521,14 @@ void set_number(toml::table& document, const std::vector<PathStep>& steps, doubl
     node = steps[k].key.empty() ? node->as_array()->get(steps[k].index)
                                 : node->as_table()->get(steps[k].key);
   const PathStep& last = steps.back();
-  if (last.key.empty()) {
+  // NOTE: a floating-point value is assigned in place (it keeps its place in the file, for
+  // messages); only another kind of node (an integer the file wrote) is replaced, once per
+  // workspace: a new node was an allocation per parameter and Monte Carlo sample.
+  toml::node* target =
+      last.key.empty() ? node->as_array()->get(last.index) : node->as_table()->get(last.key);
+  if (target != nullptr && target->is_floating_point()) {
+    target->as_floating_point()->get() = value;
+  } else if (last.key.empty()) {
     toml::array& a = *node->as_array();
     a.replace(a.cbegin() + static_cast<std::ptrdiff_t>(last.index), value);
   } else {
