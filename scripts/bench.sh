@@ -11,6 +11,13 @@ cmake --build build-bench -j "$(nproc)" 2>&1 | tail -n 1
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "== load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 build-bench/bench/ascent_bench --benchmark_min_time=0.5
+echo "== the flights against their evaluation-bound limit: repetitions in random order, medians"
+# NOTE: the machine's speed moves by 25% within seconds; a right-hand side timed in one moment
+# and a flight in another give a ratio that says more about the moments than the code. Random
+# interleaving puts both benchmarks' repetitions in the same moments.
+build-bench/bench/ascent_bench --benchmark_filter='rhs_cartesian|calisto_flight$|example_flight/(two|orbital)' \
+  --benchmark_min_time=0.2 --benchmark_repetitions=8 --benchmark_enable_random_interleaving=true \
+  --benchmark_report_aggregates_only=true | grep -E '_median|_cv'
 echo "== accuracy for cost (docs/performance.md)"
 build-bench/bench/ascent_study_accuracy
 out=$(mktemp -d)
