@@ -16,7 +16,6 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
@@ -59,35 +58,41 @@ void append_field(std::string& out, std::string text) {
 }
 
 /// Splits one CSV line (without its line break) into fields; false when a quote is unbalanced.
+// NOTE: the strings of `fields` are reused from line to line, so that reading a study's rows
+// allocates nothing once the first row is read (100 000 rows of 40 fields).
 bool split_csv(std::string_view line, std::vector<std::string>& fields) {
-  fields.clear();
-  std::string field;
+  std::size_t count = 0;
+  auto next_field = [&]() -> std::string& {
+    if (count == fields.size()) fields.emplace_back();
+    std::string& f = fields[count++];
+    f.clear();
+    return f;
+  };
+  std::string* field = &next_field();
   bool quoted = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
       if (c == '"') {
         if (i + 1 < line.size() && line[i + 1] == '"') {
-          field += '"';
+          *field += '"';
           ++i;
         } else {
           quoted = false;
         }
       } else {
-        field += c;
+        *field += c;
       }
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
-      fields.push_back(std::move(field));
-      field.clear();
+      field = &next_field();
     } else {
-      field += c;
+      *field += c;
     }
   }
-  if (quoted) return false;
-  fields.push_back(std::move(field));
-  return true;
+  fields.resize(count);
+  return !quoted;
 }
 
 bool parse_number(const std::string& text, double& value) {
@@ -105,11 +110,16 @@ bool parse_long(const std::string& text, long& value) {
 }
 
 std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw io::InputError(file, 0, 0, "cannot open for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  // NOTE: read at once into a string of the file's size: through a stringstream, a 50 MB
+  // samples.csv was copied twice more.
+  const std::streamoff size = in.tellg();
+  std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  in.seekg(0);
+  if (size > 0 && !in.read(text.data(), size))
+    throw io::InputError(file, 0, 0, "cannot read the file");
+  return text;
 }
 
 void write_text(const fs::path& file, const std::string& text) {
@@ -265,7 +275,7 @@ struct Row {
   std::string reason;
   std::vector<double> inputs;
   std::vector<double> outcomes;
-  std::string line;  ///< the row's text, with its line break
+  std::string line;  ///< the row's text, with its line break (read_rows' keep_lines only)
 };
 
 std::string row_line(long index, bool ok, const std::string& reason,
@@ -286,8 +296,9 @@ std::string row_line(long index, bool ok, const std::string& reason,
 }
 
 /// Parses a row (its text without the line break); nullopt when it is not a whole, valid row.
-std::optional<Row> parse_row(std::string_view text, std::size_t inputs) {
-  std::vector<std::string> f;
+/// `f` holds the fields (reused from row to row); the row keeps its text when `keep_line`.
+std::optional<Row> parse_row(std::string_view text, std::size_t inputs, bool keep_line,
+                             std::vector<std::string>& f) {
   if (!split_csv(text, f) || f.size() != 3 + inputs + outcome_count) return std::nullopt;
   Row r;
   if (!parse_long(f[0], r.index)) return std::nullopt;
@@ -300,25 +311,29 @@ std::optional<Row> parse_row(std::string_view text, std::size_t inputs) {
     if (!parse_number(f[3 + i], r.inputs[i])) return std::nullopt;
   for (std::size_t k = 0; k < outcome_count; ++k)
     if (!parse_number(f[3 + inputs + k], r.outcomes[k])) return std::nullopt;
-  r.line = std::string(text) + '\n';
+  if (keep_line) r.line = std::string(text) + '\n';
   return r;
 }
 
 /// The complete rows at the start of samples.csv: a header equal to `header`, then rows whose
 /// indices follow `expected` (fewer when the file stops early). `kept_bytes` receives the length
-/// of the header and those rows. Throws when the header differs.
+/// of the header and those rows. Throws when the header differs. Each row keeps its text when
+/// `keep_lines` (a merge compares and writes them).
 std::vector<Row> read_rows(const fs::path& file, const std::string& header, std::size_t inputs,
-                           const std::vector<long>* expected, std::size_t& kept_bytes) {
+                           const std::vector<long>* expected, std::size_t& kept_bytes,
+                           bool keep_lines = false) {
   const std::string text = read_text(file);
   if (text.compare(0, header.size(), header) != 0)
     throw std::runtime_error(file.string() + ": the header does not match this study's columns");
   std::vector<Row> rows;
+  std::vector<std::string> fields;
   std::size_t pos = header.size();
   kept_bytes = pos;
   while (pos < text.size()) {
     const std::size_t eol = text.find('\n', pos);
     if (eol == std::string::npos) break;  // a row cut short
-    std::optional<Row> r = parse_row(std::string_view(text).substr(pos, eol - pos), inputs);
+    std::optional<Row> r =
+        parse_row(std::string_view(text).substr(pos, eol - pos), inputs, keep_lines, fields);
     if (!r) break;
     if (expected != nullptr &&
         (rows.size() >= expected->size() || (*expected)[rows.size()] != r->index))
@@ -888,7 +903,7 @@ void merge_studies(const std::vector<fs::path>& inputs, const fs::path& out) {
     }
     std::size_t bytes = 0;
     std::vector<Row> part =
-        read_rows(dir / "samples.csv", info.header(), info.inputs.size(), nullptr, bytes);
+        read_rows(dir / "samples.csv", info.header(), info.inputs.size(), nullptr, bytes, true);
     for (Row& r : part) {
       if (r.index < 0 || r.index > info.samples)
         throw std::runtime_error((dir / "samples.csv").string() + ": sample " +
