@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -115,7 +116,12 @@ std::string read_text(const fs::path& file) {
   // NOTE: read at once into a string of the file's size: through a stringstream, a 50 MB
   // samples.csv was copied twice more.
   const std::streamoff size = in.tellg();
-  std::string text(size > 0 ? static_cast<std::size_t>(size) : 0, '\0');
+  if (size < 0) {  // not a regular file: read to its end
+    in.clear();
+    in.seekg(0);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::string text(static_cast<std::size_t>(size), '\0');
   in.seekg(0);
   if (size > 0 && !in.read(text.data(), size))
     throw io::InputError(file, 0, 0, "cannot read the file");
