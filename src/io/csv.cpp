@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "ascent/io/text_file.hpp"
+
 namespace ascent::io {
 
 namespace {
@@ -154,13 +156,7 @@ std::vector<double> NumericTable::column(std::string_view name) const {
 NumericTable read_numeric_csv(const std::filesystem::path& file,
                               const std::vector<std::string>& required_columns,
                               HeaderMode header_mode) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw InputError(file, 0, 0, "cannot open file: no such file");
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(file, 0, 0, "cannot open file: it is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, 0, 0, "cannot open file for reading");
+  std::ifstream in = open_input(file);
 
   const std::string required_list =
       required_columns.empty() ? std::string() : " (" + join(required_columns) + ")";

@@ -26,6 +26,7 @@
 #include "ascent/analytic/kepler.hpp"
 #include "ascent/io/csv.hpp"
 #include "ascent/io/rasp_eng.hpp"
+#include "ascent/io/text_file.hpp"
 
 namespace ascent::io {
 
@@ -1372,15 +1373,7 @@ void read_output(Table& root, MissionSettings& m) {
 
 toml::table parse_document(const Source& source) {
   const fs::path& file = source.file();
-  std::error_code ec;
-  const fs::file_status status = fs::status(file, ec);
-  if (!fs::exists(status)) throw InputError(file, 0, 0, "cannot open mission file: no such file");
-  if (fs::is_directory(status))
-    throw InputError(file, 0, 0, "cannot open mission file: it is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, 0, 0, "cannot open mission file for reading");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(file, 0, 0, "read error");
+  const std::string text = read_text_file(file, "mission file");
   try {
     return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
@@ -1437,10 +1430,18 @@ std::vector<PathStep> split_path(std::string_view path) {
 }
 
 std::string path_text(const std::vector<PathStep>& steps, std::size_t n) {
+  // NOTE: appended piece by piece: operator+ chains here trip GCC 12's false -Wrestrict.
   std::string s;
-  for (std::size_t k = 0; k < n; ++k)
-    s += steps[k].key.empty() ? "[" + std::to_string(steps[k].index) + "]"
-                              : (k > 0 ? "." : "") + steps[k].key;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (steps[k].key.empty()) {
+      s += '[';
+      s += std::to_string(steps[k].index);
+      s += ']';
+    } else {
+      if (k > 0) s += '.';
+      s += steps[k].key;
+    }
+  }
   return s;
 }
 

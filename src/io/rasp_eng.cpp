@@ -4,12 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
-#include <iterator>
 #include <string_view>
 #include <system_error>
 
 #include "ascent/io/number_text.hpp"
+#include "ascent/io/text_file.hpp"
 
 namespace ascent::io {
 
@@ -128,15 +127,7 @@ double RaspMotor::total_impulse_Ns() const noexcept {
 double RaspMotor::burn_time_s() const noexcept { return time_s.empty() ? 0.0 : time_s.back(); }
 
 RaspMotor read_rasp_eng(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw InputError(file, 0, 0, "cannot open file: no such file");
-  if (std::filesystem::is_directory(file, ec))
-    throw InputError(file, 0, 0, "cannot open file: it is a directory");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, 0, 0, "cannot open file for reading");
-  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(file, 0, 0, "read error");
+  const std::string content = read_text_file(file);
 
   std::string_view rest = content;
   // A UTF-8 byte-order mark is invisible to the user: columns count from after it.

@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -25,6 +24,7 @@
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/io/number_text.hpp"
+#include "ascent/io/text_file.hpp"
 #include "ascent/montecarlo/random.hpp"
 #include "ascent/montecarlo/statistics.hpp"
 #include "ascent/simulation/simulation.hpp"
@@ -110,24 +110,6 @@ bool parse_long(const std::string& text, long& value) {
   return ec == std::errc() && end == text.data() + text.size() && !text.empty();
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) throw io::InputError(file, 0, 0, "cannot open for reading");
-  // NOTE: read at once into a string of the file's size: through a stringstream, a 50 MB
-  // samples.csv was copied twice more.
-  const std::streamoff size = in.tellg();
-  if (size < 0) {  // not a regular file: read to its end
-    in.clear();
-    in.seekg(0);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  if (size > 0 && !in.read(text.data(), size))
-    throw io::InputError(file, 0, 0, "cannot read the file");
-  return text;
-}
-
 void write_text(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.string() + ".tmp";
   {
@@ -144,7 +126,7 @@ void write_text(const fs::path& file, const std::string& text) {
 
 json read_json(const fs::path& file) {
   try {
-    return json::parse(read_text(file));
+    return json::parse(io::read_text_file(file));
   } catch (const json::exception& e) {
     throw io::InputError(file, 0, 0, std::string("not a valid JSON file: ") + e.what());
   }
@@ -328,7 +310,7 @@ std::optional<Row> parse_row(std::string_view text, std::size_t inputs, bool kee
 std::vector<Row> read_rows(const fs::path& file, const std::string& header, std::size_t inputs,
                            const std::vector<long>* expected, std::size_t& kept_bytes,
                            bool keep_lines = false) {
-  const std::string text = read_text(file);
+  const std::string text = io::read_text_file(file);
   if (text.compare(0, header.size(), header) != 0)
     throw std::runtime_error(file.string() + ": the header does not match this study's columns");
   std::vector<Row> rows;

@@ -42,6 +42,7 @@
 #include "ascent/io/csv.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
+#include "ascent/io/text_file.hpp"
 #include "ascent/simulation/simulation.hpp"
 #include "ascent/verification/suite.hpp"
 
@@ -75,8 +76,7 @@ std::vector<std::string_view> split_commas(std::string_view line) {
 
 // Minimal reader for a plain numeric CSV whose header may repeat a name. Throws io::InputError.
 io::NumericTable read_csv_allowing_duplicate_names(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw io::InputError(file, 0, 0, "cannot open file for reading");
+  std::ifstream in = io::open_input(file);
   io::NumericTable t;
   std::string raw;
   int line_no = 0;
