@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include "ascent/io/mission_file.hpp"
 
@@ -36,9 +37,17 @@ Outcome run_cli(const std::string& args, const fs::path& work) {
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
 
+// A folder `name` of this process's scratch folder, empty; the whole scratch folder is removed
+// when the process ends (the runs leave megabytes of results in it).
 fs::path scratch(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("ascent_cli_" + std::to_string(::getpid())) / name;
+  static const struct Root {
+    fs::path path = fs::temp_directory_path() / ("ascent_cli_" + std::to_string(::getpid()));
+    ~Root() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } root;
+  const fs::path p = root.path / name;
   fs::remove_all(p);
   return p;
 }

@@ -10,15 +10,14 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <limits>
-#include <random>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "../support/missions.hpp"
+#include "../support/scratch_directory.hpp"
 #include "ascent/analytic/kepler.hpp"
 
 namespace {
@@ -57,24 +56,8 @@ const LiquidEngineSettings& liquid(const PropulsionUnitSettings& u) {
 // Each test that writes files gets a fresh directory of its own.
 class MissionFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() /
-           ("ascent_mission_file_" + std::string(info->name()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
   fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    return p;
+    return scratch_.write(name, text);
   }
   MissionSettings read(const std::string& text) const {
     return read_mission(write("mission.toml", text));
@@ -92,7 +75,8 @@ class MissionFile : public ::testing::Test {
            std::to_string(column) + ": error: ";
   }
 
-  fs::path dir_;
+  ascent::test_support::ScratchDirectory scratch_{"mission_file"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 const std::string kFreeStart =

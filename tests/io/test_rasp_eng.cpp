@@ -6,8 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
+
+#include "../support/scratch_directory.hpp"
 
 namespace {
 
@@ -21,24 +22,14 @@ const fs::path kDataDir = ASCENT_TEST_DATA_DIR;
 // Each test writes its files into a fresh directory of its own.
 class RaspEng : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() /
-           ("ascent_rasp_eng_" + std::string(info->name()) + "_" + std::to_string(rd()));
-    fs::create_directories(dir_);
-  }
   void TearDown() override {
+    // NOTE: an unreadable file of a test must be made removable again.
     std::error_code ec;
     fs::permissions(dir_ / "unreadable.eng", fs::perms::owner_all, ec);
-    fs::remove_all(dir_, ec);
   }
 
   fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    return p;
+    return scratch_.write(name, text);
   }
 
   // The message of the InputError that reading `text` throws, or a note that none was thrown.
@@ -59,7 +50,8 @@ class RaspEng : public ::testing::Test {
            std::to_string(column) + ": error: ";
   }
 
-  fs::path dir_;
+  ascent::test_support::ScratchDirectory scratch_{"rasp_eng"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 const std::string kHeader = "M1670-BS 75 757 0 3.101 5.231 CTI\n";
