@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/scratch_directory.hpp"
 #include "ascent/environment/atmosphere.hpp"
 #include "ascent/io/input_error.hpp"
 
@@ -522,17 +523,8 @@ TEST(AtmosphereTabulated, FromCsvMatchesUs1976) {
 
 class AtmosphereTabulatedCsv : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("ascent_atm_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path write(const std::string& text) {
-    const auto p = dir_ / "profile.csv";
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
+    return scratch_.write("profile.csv", text);
   }
   std::string error_of(const std::filesystem::path& p) {
     try {
@@ -542,7 +534,7 @@ class AtmosphereTabulatedCsv : public ::testing::Test {
     }
     return "no error";
   }
-  std::filesystem::path dir_;
+  test_support::ScratchDirectory scratch_{"atm"};
 };
 
 TEST_F(AtmosphereTabulatedCsv, ErrorsNameLineAndColumn) {

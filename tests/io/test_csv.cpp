@@ -2,12 +2,12 @@
 // (FILE:LINE:COLUMN: error: MESSAGE, 1-based, the column of the offending field's first character).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "../support/scratch_directory.hpp"
 #include "ascent/io/csv.hpp"
 
 namespace ascent::io {
@@ -15,18 +15,8 @@ namespace {
 
 class CsvReader : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("ascent_csv_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   std::filesystem::path write(const std::string& text, const std::string& name = "t.csv") {
-    const auto p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
+    return scratch_.write(name, text);
   }
 
   // The what() of the InputError that reading `p` throws ("no error" if none).
@@ -41,7 +31,8 @@ class CsvReader : public ::testing::Test {
     return "no error";
   }
 
-  std::filesystem::path dir_;
+  test_support::ScratchDirectory scratch_{"csv"};
+  const std::filesystem::path& dir_ = scratch_.path();
 };
 
 // ------------------------------------------------------------------------------------------------

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "../support/scratch_directory.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/montecarlo/random.hpp"
 #include "ascent/montecarlo/statistics.hpp"
@@ -33,26 +34,6 @@ std::string slurp(const fs::path& file) {
   s << in.rdbuf();
   return s.str();
 }
-
-/// A fresh folder under the system's temporary directory, removed at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("ascent_mc_" + std::string(info->test_suite_name()) + "_" +
-                                         info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 std::string data(const std::string& name) {
   return (fs::path(ASCENT_EXAMPLES_DIR) / "data" / name).string();
@@ -249,7 +230,7 @@ TEST(MonteCarloStatistics, EllipseOfAHandComputedCovariance) {
 // ---- the [dispersions] table ----------------------------------------------------------------
 
 TEST(MonteCarloDispersions, ReadsTheTableSortedByPath) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const io::MissionDocument doc(write_mission(dir.path(), kDispersions));
   ASSERT_EQ(doc.dispersions().size(), 9u);
   EXPECT_EQ(doc.dispersions()[0].path, "atmosphere.density_scale");
@@ -285,7 +266,7 @@ int first_dispersion_line(const fs::path& file) {
 }
 
 void expect_error(const std::string& dispersions, const std::string& words) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path file = write_mission(dir.path(), dispersions);
   const int line = first_dispersion_line(file);
   for (int pass = 0; pass < 2; ++pass) {
@@ -333,7 +314,7 @@ TEST(MonteCarloDispersions, RejectsBadEntriesAtTheirKey) {
 }
 
 TEST(MonteCarloDispersions, ANonTableDispersionsKeyIsStillUnknown) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path file = dir.path() / "m.toml";
   std::ofstream(file) << "dispersions = 3\n";
   try {
@@ -347,7 +328,7 @@ TEST(MonteCarloDispersions, ANonTableDispersionsKeyIsStillUnknown) {
 // ---- studies --------------------------------------------------------------------------------
 
 TEST(MonteCarloStudy, SamplesAreBitwiseIdenticalForOneTwoAndFourThreads) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path mission = write_mission(dir.path(), kDispersions);
   std::string reference;
   for (int threads : {1, 2, 4}) {
@@ -366,7 +347,7 @@ TEST(MonteCarloStudy, SamplesAreBitwiseIdenticalForOneTwoAndFourThreads) {
 }
 
 TEST(MonteCarloStudy, ThreeShardsMergedEqualASingleRun) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path mission = write_mission(dir.path(), kDispersions);
   const fs::path single = dir.path() / "single";
   (void)run_study(options_for(mission, single, 50, 2));
@@ -401,7 +382,7 @@ TEST(MonteCarloStudy, ThreeShardsMergedEqualASingleRun) {
 }
 
 TEST(MonteCarloStudy, AnInterruptedRunResumedEqualsAnUninterruptedOne) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path mission = write_mission(dir.path(), kDispersions);
   const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
   (void)run_study(options_for(mission, whole, 40, 2));
@@ -436,7 +417,7 @@ TEST(MonteCarloStudy, AnInterruptedRunResumedEqualsAnUninterruptedOne) {
 }
 
 TEST(MonteCarloStudy, AStopFlagEndsTheRunCleanlyAndItResumes) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path mission = write_mission(dir.path(), kDispersions);
   const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
   (void)run_study(options_for(mission, whole, 80, 2));
@@ -460,7 +441,7 @@ TEST(MonteCarloStudy, AStopFlagEndsTheRunCleanlyAndItResumes) {
 }
 
 TEST(MonteCarloStudy, AKilledProcessResumedEqualsAnUninterruptedRun) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path mission = write_mission(dir.path(), kDispersions);
   const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
   (void)run_study(options_for(mission, whole, 80, 2));
@@ -491,7 +472,7 @@ TEST(MonteCarloStudy, AKilledProcessResumedEqualsAnUninterruptedRun) {
 }
 
 TEST(MonteCarloStudy, WithZeroSigmaEverySampleIsTheNominalFlight) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path mission = write_mission(
       dir.path(),
       "\"vehicle.stages[0].motors[0].thrust_scale\" = { law = \"normal\", mean = 1.0, sigma = 0 "
@@ -522,7 +503,7 @@ TEST(MonteCarloStudy, WithZeroSigmaEverySampleIsTheNominalFlight) {
 }
 
 TEST(MonteCarloStudy, FailedSamplesAreRecordedAndTheRunGoesOn) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   // A main parachute C_D S drawn in [-10, 10]: the negative draws fail at the reader's range.
   const fs::path mission = write_mission(
       dir.path(),
@@ -540,7 +521,7 @@ TEST(MonteCarloStudy, FailedSamplesAreRecordedAndTheRunGoesOn) {
 }
 
 TEST(MonteCarloStudy, OutcomesAndStatisticsAreConsistent) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   const fs::path mission = write_mission(dir.path(), kDispersions);
   const fs::path out = dir.path() / "out";
   (void)run_study(options_for(mission, out, 200, 2));
@@ -612,7 +593,7 @@ namespace {
 // Flights per second on examples/calisto_dispersed.toml (summary outputs only). Disabled by
 // default; run with --gtest_also_run_disabled_tests --gtest_filter='*CalistoRate*'.
 TEST(MonteCarloPerformance, DISABLED_CalistoRate) {
-  TempDir dir;
+  const test_support::ScratchDirectory dir("mc");
   for (int threads : {1, 2}) {
     MonteCarloOptions o;
     o.mission = fs::path(ASCENT_EXAMPLES_DIR) / "calisto_dispersed.toml";
