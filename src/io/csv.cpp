@@ -1,6 +1,5 @@
 #include "ascent/io/csv.hpp"
 
-#include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>

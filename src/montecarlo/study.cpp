@@ -638,7 +638,10 @@ Reports make_reports(const StudyInfo& info, const std::vector<Row>& rows) {
        "<Style id=\"ellipse\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle>"
        "<PolyStyle><color>200000ff</color></PolyStyle></Style>\n";
   auto coord = [&](double lon_deg, double lat_deg) {
-    k += io::format_number(lon_deg) + "," + io::format_number(lat_deg) + ",0 ";
+    io::append_number(k, lon_deg);
+    k += ',';
+    io::append_number(k, lat_deg);
+    k += ",0 ";
   };
   k += "<Placemark><name>launch site</name><Point><coordinates>";
   coord(info.site.longitude_rad * kRadToDeg, info.site.latitude_rad * kRadToDeg);

@@ -32,8 +32,8 @@ TEST(DormandPrince, DenseOutputIsAccurateInsideAStep) {
 // tableau and controller, except that a step is not lengthened right after a rejection (as in
 // Hairer & Wanner's DOPRI5 code). About as many steps (272 against 268 measured, 17 rejected;
 // bound 3%), and the state at t = 20 s at least as close to a reference flown at 1e-13 as
-// Odeint's (1.6e-8 against 5.1e-8 measured): the global error a tolerance of 1e-9 leaves over
-// some 270 steps, bounded by 1e-7.
+// Odeint's (1.6e-8 against 5.1e-8 measured), and within what the steps' local errors add up to
+// at most: 1e-9 (the tolerance, on states of order 1) for each of some 270 steps.
 TEST(DormandPrince, AgreesWithOdeint) {
   namespace odeint = boost::numeric::odeint;
   const auto fly_odeint = [](double tolerance, int& steps) {
@@ -70,7 +70,7 @@ TEST(DormandPrince, AgreesWithOdeint) {
   EXPECT_NEAR(ours_steps, theirs_steps, 0.03 * theirs_steps);
   const double ours_error = distance(ours.current_state(), reference);
   EXPECT_LE(ours_error, distance(theirs, reference));
-  EXPECT_LT(ours_error, 1e-7);
+  EXPECT_LT(ours_error, 1e-9 * ours_steps);
 }
 
 TEST(DormandPrince, LandsExactlyOnTheLimit) {

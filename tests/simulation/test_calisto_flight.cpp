@@ -71,7 +71,7 @@ namespace {
 
 // Both flights reach the same apogee bit for bit, and a lands within 2 cm of the reference. NOTE:
 // the reference (all-DOPRI5 at 1e-11) is itself within 4e-6 m of the 1e-13 one; what the bound
-// holds to is the default parachute tolerance's own error, 7.2 mm measured (docs/performance.md),
+// holds to is the default parachute tolerance's own error, 6.5 mm measured (docs/performance.md),
 // with a factor of about 3 for other step sequences, far inside the study's 1 m criterion.
 void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResult& b,
                                          const FlightResult& reference) {
@@ -85,7 +85,7 @@ void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResu
 
 // Under a parachute the flight switches to ROS34PW2 once the descent has settled (the settled
 // descent is stiff: DOPRI5's step is held near 3.3 V_t/(2g) by stability). Against an all-DOPRI5
-// flight at 1e-11, the default flight lands within 2 cm, 2 cm / 5.2 m/s in time (7.2 mm and
+// flight at 1e-11, the default flight lands within 2 cm, 2 cm / 5.2 m/s in time (6.5 mm and
 // 0.67 ms measured; see expect_same_ascent_and_landing_near). Far fewer evaluations, and the
 // ascent is the same flight bit for bit.
 TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
