@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <fstream>
 #include <initializer_list>
 #include <iterator>
 #include <limits>
@@ -17,7 +16,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -499,13 +497,16 @@ class Table {
     const fs::path path = source_->resolve(std::string(*name));
     const std::string what =
         "cannot open data file " + in_quotes(*name) + " named by " + in_quotes(key);
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (!fs::exists(status))
-      fail_at(key, what + ": no such file (paths are relative to the mission file's folder)");
-    if (fs::is_directory(status)) fail_at(key, what + ": it is a directory");
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) fail_at(key, what + ": not readable");
+    switch (why_unreadable(path)) {
+      case Unreadable::missing:
+        fail_at(key, what + ": no such file (paths are relative to the mission file's folder)");
+      case Unreadable::directory:
+        fail_at(key, what + ": it is a directory");
+      case Unreadable::denied:
+        fail_at(key, what + ": not readable");
+      case Unreadable::no:
+        break;
+    }
     if (source_->cache() != nullptr) source_->cache()->mark_checked(*name, path);
     return path;
   }

@@ -7,14 +7,34 @@
 
 namespace ascent::io {
 
-std::ifstream open_input(const std::filesystem::path& file, std::string_view what) {
-  const std::string kind(what);
+namespace {
+
+Unreadable status_of(const std::filesystem::path& file) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(file, ec);
-  if (!std::filesystem::exists(status))
-    throw InputError(file, 0, 0, "cannot open " + kind + ": no such file");
-  if (std::filesystem::is_directory(status))
-    throw InputError(file, 0, 0, "cannot open " + kind + ": it is a directory");
+  if (!std::filesystem::exists(status)) return Unreadable::missing;
+  if (std::filesystem::is_directory(status)) return Unreadable::directory;
+  return Unreadable::no;
+}
+
+}  // namespace
+
+Unreadable why_unreadable(const std::filesystem::path& file) {
+  const Unreadable status = status_of(file);
+  if (status != Unreadable::no) return status;
+  return std::ifstream(file, std::ios::binary) ? Unreadable::no : Unreadable::denied;
+}
+
+std::ifstream open_input(const std::filesystem::path& file, std::string_view what) {
+  const std::string kind(what);
+  switch (status_of(file)) {
+    case Unreadable::missing:
+      throw InputError(file, 0, 0, "cannot open " + kind + ": no such file");
+    case Unreadable::directory:
+      throw InputError(file, 0, 0, "cannot open " + kind + ": it is a directory");
+    default:
+      break;
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file, 0, 0, "cannot open " + kind + " for reading");
   return in;

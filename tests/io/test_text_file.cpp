@@ -50,6 +50,10 @@ TEST_F(TextFile, NamesTheKindOfFileItCannotOpen) {
             "cannot open mission file: no such file");
   EXPECT_EQ(message_of(dir_, "file"), "cannot open file: it is a directory");
   EXPECT_THROW((void)ascent::io::open_input(dir_ / "absent.csv"), InputError);
+  using ascent::io::Unreadable;
+  EXPECT_EQ(ascent::io::why_unreadable(dir_ / "absent.csv"), Unreadable::missing);
+  EXPECT_EQ(ascent::io::why_unreadable(dir_), Unreadable::directory);
+  EXPECT_EQ(ascent::io::why_unreadable(write("readable.csv", "")), Unreadable::no);
   std::ifstream in = ascent::io::open_input(write("present.csv", "x\n"));
   std::string line;
   EXPECT_TRUE(std::getline(in, line));

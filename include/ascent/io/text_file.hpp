@@ -9,6 +9,11 @@
 
 namespace ascent::io {
 
+/// Why a file cannot be read, if it cannot.
+enum class Unreadable { no, missing, directory, denied };
+/// Checks that `file` exists, is not a directory and opens for reading (it is opened and closed).
+Unreadable why_unreadable(const std::filesystem::path& file);
+
 /// `file`, opened for reading (binary). Throws InputError naming the file, with `what` naming its
 /// kind ("file", "mission file"): "cannot open WHAT: no such file", "cannot open WHAT: it is a
 /// directory" or "cannot open WHAT for reading".
