@@ -1010,18 +1010,33 @@ class FlightRunner {
       const Vec3 r0 = model_.geodesy().to_pcpf(launch_point_);
       s.downrange_m = std::hypot(rel.r_pcpf_m.x() - r0.x(), rel.r_pcpf_m.y() - r0.y());
     } else {
-      // NOTE: events often come in pairs at one point (a burnout and its separation, apogee and
-      // a parachute's trigger): the geodesic inverse, half of a sample's cost, is kept for it.
-      if (!(g.latitude_rad == downrange_at_.latitude_rad &&
-            g.longitude_rad == downrange_at_.longitude_rad)) {
-        downrange_at_ = g;
-        geodesic_.Inverse(launch_point_.latitude_rad * kRadToDeg,
-                          launch_point_.longitude_rad * kRadToDeg, g.latitude_rad * kRadToDeg,
-                          g.longitude_rad * kRadToDeg, downrange_m_);
-      }
-      s.downrange_m = downrange_m_;
+      s.downrange_m = geodesic_from_launch(g).distance_m;
     }
     return s;
+  }
+
+  struct GeodesicFromLaunch {
+    Geodetic to{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
+    double distance_m = 0.0;   ///< on the ellipsoid
+    double azimuth_rad = 0.0;  ///< at the launch point, clockwise from north
+  };
+
+  /// The geodesic from the launch point to g (latitude and longitude; an ellipsoidal planet).
+  /// NOTE: events often come in pairs at one point (a burnout and its separation, apogee and a
+  /// parachute's trigger), and the impact's is asked again for its bearing: the inverse problem,
+  /// half of a sample's cost, is solved once per point.
+  const GeodesicFromLaunch& geodesic_from_launch(const Geodetic& g) {
+    if (!(g.latitude_rad == last_geodesic_.to.latitude_rad &&
+          g.longitude_rad == last_geodesic_.to.longitude_rad)) {
+      double azimuth_at_end_deg, azimuth_deg;
+      last_geodesic_.to = g;
+      geodesic_.Inverse(launch_point_.latitude_rad * kRadToDeg,
+                        launch_point_.longitude_rad * kRadToDeg, g.latitude_rad * kRadToDeg,
+                        g.longitude_rad * kRadToDeg, last_geodesic_.distance_m, azimuth_deg,
+                        azimuth_at_end_deg);
+      last_geodesic_.azimuth_rad = azimuth_deg * kDegToRad;
+    }
+    return last_geodesic_;
   }
 
   void finish(double t, const State& x) {
@@ -1033,12 +1048,9 @@ class FlightRunner {
         m.impact_bearing_rad =
             std::atan2(m.impact->r_pcpf_m.x() - r0.x(), m.impact->r_pcpf_m.y() - r0.y());
       } else {
-        double s12, azi1, azi2;
-        geodesic_.Inverse(launch_point_.latitude_rad * kRadToDeg,
-                          launch_point_.longitude_rad * kRadToDeg,
-                          m.impact->geodetic_latitude_rad * kRadToDeg,
-                          m.impact->longitude_rad * kRadToDeg, s12, azi1, azi2);
-        m.impact_bearing_rad = azi1 * kDegToRad;
+        m.impact_bearing_rad =
+            geodesic_from_launch({m.impact->geodetic_latitude_rad, m.impact->longitude_rad, 0.0})
+                .azimuth_rad;
       }
     } else if (!mission_.planet.is_flat() && mission_.planet.gm_m3_s2 > 0.0 &&
                Vec3(x[0], x[1], x[2]).cross(Vec3(x[3], x[4], x[5])).norm() >
@@ -1066,8 +1078,7 @@ class FlightRunner {
   Integrator<CartesianSystem> cartesian_;
   Integrator<FlightPathSystem> flight_path_;
   GeographicLib::Geodesic geodesic_;
-  Geodetic downrange_at_{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
-  double downrange_m_ = 0.0;  ///< the geodesic distance from the launch point to downrange_at_
+  GeodesicFromLaunch last_geodesic_;  ///< the last one solved
   Geodetic launch_point_;
   double launch_height_ = 0.0;
   std::vector<StateEvent> events_;
