@@ -51,21 +51,13 @@ constexpr std::array<double, 13> kMolarMassRatio = {
     1.000000, 0.999996, 0.999989, 0.999971, 0.999941, 0.999909, 0.999870,
     0.999829, 0.999786, 0.999741, 0.999694, 0.999641, 0.999579};
 
-// Per-layer constants of the run-time pressure formula (see Us1976Atmosphere::at), exact to
-// double rounding at compile time: the exponent −g0 M0 / (R* L) of a gradient layer, 1 / T_b, and
-// the isothermal coefficient −g0 M0 / (R* T_b) in 1/m'.
-constexpr std::array<double, kLayers> layer_constants(int which) {
+// The exponent k = −g0 M0 / (R* L) of a gradient layer's p ∝ T_M^k (0 for an isothermal one).
+constexpr std::array<double, kLayers> kLayerExponent = [] {
   std::array<double, kLayers> c{};
-  for (int b = 0; b < kLayers; ++b) {
-    if (which == 0) c[b] = kLayerLapse[b] == 0.0 ? 0.0 : -kHydrostatic / kLayerLapse[b];
-    if (which == 1) c[b] = 1.0 / kLayerBaseT[b];
-    if (which == 2) c[b] = -kHydrostatic / kLayerBaseT[b];
-  }
+  for (int b = 0; b < kLayers; ++b)
+    c[b] = kLayerLapse[b] == 0.0 ? 0.0 : -kHydrostatic / kLayerLapse[b];
   return c;
-}
-constexpr std::array<double, kLayers> kLayerExponent = layer_constants(0);    // 1
-constexpr std::array<double, kLayers> kLayerInvBaseT = layer_constants(1);    // 1/K
-constexpr std::array<double, kLayers> kLayerIsothermal = layer_constants(2);  // 1/m'
+}();
 // (g0 M0 / R* + L_b) R* / M0 per layer, so that (g0 M0 / R* + L_b) / T_M is this times ρ / p.
 constexpr std::array<double, kLayers> kLayerGradient = [] {
   std::array<double, kLayers> c{};
@@ -74,12 +66,19 @@ constexpr std::array<double, kLayers> kLayerGradient = [] {
 }();
 
 // Pressure in layer b at geopotential height h (m'), given the layer base pressure (Pa): the
-// defining formula of eqs. 33a/33b as printed (it builds the base pressures).
-double layer_pressure(int b, double base_p, double h) {
-  const double lapse = kLayerLapse[b];
-  const double tb = kLayerBaseT[b];
-  if (lapse == 0.0) return base_p * std::exp(-kHydrostatic * (h - kLayerBaseH[b]) / tb);
-  return base_p * std::pow(tb / (tb + lapse * (h - kLayerBaseH[b])), kHydrostatic / lapse);
+// defining formula of eqs. 33a/33b (it builds the base pressures and the run-time polynomials).
+// NOTE: in long double (64-bit significand on x86-64), so that the tables it builds carry the
+// formula to the last bit of a double: in double, the logarithm's rounding times the exponent
+// (up to 34.2) left 4e-15 relative; in long double 4e-18. The power as exp(k ln x): five times
+// faster than powl, which made building the tables take 1.2 ms.
+long double layer_pressure(int b, long double base_p, long double h) {
+  const long double lapse = kLayerLapse[b];
+  const long double tb = kLayerBaseT[b];
+  const long double hydrostatic = static_cast<long double>(kG0) * static_cast<long double>(kM0) /
+                                  static_cast<long double>(kRstar);
+  if (lapse == 0.0L) return base_p * std::exp(-hydrostatic * (h - kLayerBaseH[b]) / tb);
+  return base_p *
+         std::exp(hydrostatic / lapse * std::log(tb / (tb + lapse * (h - kLayerBaseH[b]))));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -189,14 +188,84 @@ void diffusion_integrands(double z, bool above_100km, const std::array<double, k
 namespace {
 
 // Pressure at the base of each layer below 86 km (eqs. 33a/33b chained), computed once.
-const std::array<double, kLayers>& base_pressures() {
-  static const std::array<double, kLayers> p = [] {
-    std::array<double, kLayers> b{};
+const std::array<long double, kLayers>& base_pressures() {
+  static const std::array<long double, kLayers> p = [] {
+    std::array<long double, kLayers> b{};
     b[0] = kP0;
     for (int i = 1; i < kLayers; ++i) b[i] = layer_pressure(i - 1, b[i - 1], kLayerBaseH[i]);
     return b;
   }();
   return p;
+}
+
+int layer_of(double h) {
+  // NOTE: the number of layer bases above the first at or below h, counted without branches (the
+  // same layer as a search down from the top); below 0 m', layer 0 continued.
+  int b = 0;
+  for (int i = 1; i < kLayers; ++i) b += h >= kLayerBaseH[i] ? 1 : 0;
+  return b;
+}
+
+// The pressure of eqs. 33a/33b below 86 km as one polynomial in geopotential height per 50 m'
+// interval: its Taylor expansion about the interval's start H_i, exact to degree 6. With
+// t = H − H_i and T_M = T_i + L t, eq. 33a is p = p_i (1 + L t / T_i)^k, k = −g0 M0 / (R* L),
+// whose binomial series has c_n = p_i C(k, n) (L / T_i)^n; eq. 33b is p = p_i exp(−g0 M0 t /
+// (R* T_b)), c_n = p_i (−g0 M0 / (R* T_b))^n / n!. p_i is the printed formula at H_i: at a layer
+// base it is the base pressure, exactly (101325 Pa at sea level).
+// NOTE: the closed form costs a logarithm and an exponential in series on the right-hand side's
+// dependency chain; the polynomial a load and four multiply-adds (the latency benchmark of
+// at(): 47 → 33 ns). Truncation: the largest first omitted term, |C(k, 7) (L t / T_i)^7| with
+// t ≤ 50 m', is 1.1e-18 relative (layer 3, k = −12.2; layer 2, k = −34.2: 7e-19), and 4e-19 for
+// eq. 33b: far below the closed form's own rounding in double (ln's 1.1e-16 times |k|, up to
+// 3.8e-15). The layer bases are multiples of 50 m', so no interval straddles one. Tested against
+// the printed formula in long double: within 2.3e-16 relative in p (about an ulp).
+struct LowerPressurePolynomials {
+  static constexpr double kStep = 50.0;      // m'
+  static constexpr double kStart = -5050.0;  // m', a multiple of kStep below −5 km's −5003.9 m'
+  static constexpr int kIntervals = 1799;    // to 84 900 m', above 86 km's 84 852 m'
+  static constexpr int kTerms = 7;
+  // NOTE: one cache line per interval.
+  struct alignas(64) Interval {
+    double start_h;    // m'
+    double c[kTerms];  // Pa / m'^n
+  };
+  std::array<Interval, kIntervals> intervals;
+
+  LowerPressurePolynomials() {
+    for (int i = 0; i < kIntervals; ++i) {
+      Interval& iv = intervals[static_cast<std::size_t>(i)];
+      iv.start_h = kStart + i * kStep;
+      const int b = layer_of(iv.start_h);
+      const double lapse = kLayerLapse[b];
+      const double t_start = kLayerBaseT[b] + lapse * (iv.start_h - kLayerBaseH[b]);
+      const long double p_start = layer_pressure(b, base_pressures()[b], iv.start_h);
+      double c = static_cast<double>(p_start);
+      for (int n = 0; n < kTerms; ++n) {
+        iv.c[n] = c;
+        c *= lapse == 0.0 ? -kHydrostatic / kLayerBaseT[b] / (n + 1)
+                          : (kLayerExponent[b] - n) / (n + 1) * (lapse / t_start);
+      }
+    }
+  }
+
+  /// p at geopotential height h in [−5004, 84 852] m' (Pa).
+  double pressure(double h) const {
+    // NOTE: an index that rounds to the neighbour at an interval's edge evaluates that one's
+    // polynomial a few 1e-12 m' outside it: still its series, and p is continuous at the bases.
+    const int i = std::clamp(static_cast<int>((h - kStart) * (1.0 / kStep)), 0, kIntervals - 1);
+    const Interval& iv = intervals[static_cast<std::size_t>(i)];
+    const double t = h - iv.start_h, t2 = t * t;
+    const double* c = iv.c;
+    // NOTE: Estrin's scheme: three multiply-adds deep where Horner's is six.
+    return (c[0] + c[1] * t) + t2 * ((c[2] + c[3] * t) + t2 * ((c[4] + c[5] * t) + t2 * c[6]));
+  }
+};
+
+const LowerPressurePolynomials& lower_pressure() {
+  // NOTE: 115 KB built once, on first use (1799 evaluations of the formula in long double), thread-
+  // safely.
+  static const LowerPressurePolynomials table;
+  return table;
 }
 
 }  // namespace
@@ -314,23 +383,11 @@ AtmosphereState Us1976Atmosphere::at(double geometric_height_m) const {
   AtmosphereState s;
   if (z <= kLowerModelTop_m) {
     const double h = geopotential_height(z);
-    // NOTE: the layer is the number of layer bases above the first at or below h, counted without
-    // branches (the same layer as a search down from the top).
-    int b = 0;
-    for (int i = 1; i < kLayers; ++i) b += h >= kLayerBaseH[i] ? 1 : 0;
-    const double dh = h - kLayerBaseH[b];
-    const double tm = kLayerBaseT[b] + kLayerLapse[b] * dh;
+    const int b = layer_of(h);
+    const double tm = kLayerBaseT[b] + kLayerLapse[b] * (h - kLayerBaseH[b]);
     // NOTE: rho / p = M0 / (R* T_M) is formed beside the pressure, off its dependency chain.
     const double density_per_pressure = kM0 / (kRstar * tm);
-    const double base_p = base_pressures()[b];
-    // Eq. 33a, p = p_b (T_b / T_M)^(g0 M0 / (R* L)), as p_b exp(k ln(T_M / T_b)) with the exponent
-    // k and 1 / T_b precomputed; eq. 33b, p = p_b exp(−g0 M0 (h − H_b) / (R* T_b)), likewise.
-    // NOTE: cheaper than pow of a quotient (no division, no pow), and as accurate: ln's absolute
-    // error of about 2e-16 times |k| <= 34.2 stays below 1e-14 relative in p (tested against the
-    // printed formula to 1e-12 at every layer).
-    s.pressure_Pa = kLayerLapse[b] == 0.0
-                        ? base_p * std::exp(kLayerIsothermal[b] * dh)
-                        : base_p * std::exp(kLayerExponent[b] * std::log(tm * kLayerInvBaseT[b]));
+    s.pressure_Pa = lower_pressure().pressure(h);  // eqs. 33a/33b
     s.density_kg_m3 = s.pressure_Pa * density_per_pressure;
     // dρ/dH = −ρ (g0 M0 / R* + L_b) / T_M from ρ = p M0 / (R* T_M) and hydrostatics (eq. 33's
     // derivation), times dH/dz = (r0 / (r0 + z))² = (1 − H / r0)²; zero below the model's floor.

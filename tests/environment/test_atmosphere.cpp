@@ -613,19 +613,26 @@ TEST(AtmosphereWrapper, RejectsBadScaleAndBadInput) {
 namespace ascent {
 namespace {
 
-// Eqs. 33a/33b as printed, with pow of the temperature ratio: the formula at() evaluated before
-// its pressure was rewritten as exp(k ln(T_M / T_b)) with precomputed constants.
+// Eqs. 33a/33b as printed, with pow of the temperature ratio, in long double (64-bit significand
+// on x86-64): the closed form at() evaluated before its pressure became a polynomial per 50 m'.
+// NOTE: the layers' constants are the library's doubles (lapse rates, base temperatures formed in
+// double), so that only the evaluation differs: the exact decimal 216.65 K against its double
+// would move p by 34 ulp of T times k, several 1e-15.
 AtmosphereState us1976_lower_direct(double z) {
-  constexpr double kHydro = kUs1976Gravity * kUs1976SeaLevelMolarMass / kUs1976GasConstant;
+  using L = long double;
+  const L hydrostatic = static_cast<L>(kUs1976Gravity) * static_cast<L>(kUs1976SeaLevelMolarMass) /
+                        static_cast<L>(kUs1976GasConstant);
   const double base_h[7] = {0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0};
   const double lapse[7] = {-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -2.0e-3};
-  double base_t[7], base_p[7];
-  auto pressure = [&](int b, double pb, double h) {
-    if (lapse[b] == 0.0) return pb * std::exp(-kHydro * (h - base_h[b]) / base_t[b]);
-    return pb * std::pow(base_t[b] / (base_t[b] + lapse[b] * (h - base_h[b])), kHydro / lapse[b]);
+  double base_t[7];
+  L base_p[7];
+  auto pressure = [&](int b, L pb, L h) {
+    const L tb = base_t[b], lb = lapse[b];
+    if (lapse[b] == 0.0) return pb * std::exp(-hydrostatic * (h - base_h[b]) / tb);
+    return pb * std::pow(tb / (tb + lb * (h - base_h[b])), hydrostatic / lb);
   };
   base_t[0] = 288.15;
-  base_p[0] = 101325.0;
+  base_p[0] = 101325.0L;
   for (int b = 1; b < 7; ++b) {
     base_t[b] = base_t[b - 1] + lapse[b - 1] * (base_h[b] - base_h[b - 1]);
     base_p[b] = pressure(b - 1, base_p[b - 1], base_h[b]);
@@ -633,21 +640,27 @@ AtmosphereState us1976_lower_direct(double z) {
   const double h = geopotential_height(z);
   int b = 6;
   while (b > 0 && h < base_h[b]) --b;
-  const double tm = base_t[b] + lapse[b] * (h - base_h[b]);
+  const L tm = base_t[b] + static_cast<L>(lapse[b]) * (h - base_h[b]);
+  const L p = pressure(b, base_p[b], h);
   AtmosphereState s;
-  s.pressure_Pa = pressure(b, base_p[b], h);
-  s.density_kg_m3 = s.pressure_Pa * kUs1976SeaLevelMolarMass / (kUs1976GasConstant * tm);
-  s.temperature_K = tm;  // molecular-scale; the M/M0 factor above 80 km is not part of this test
+  s.pressure_Pa = static_cast<double>(p);
+  s.density_kg_m3 = static_cast<double>(p * static_cast<L>(kUs1976SeaLevelMolarMass) /
+                                        (static_cast<L>(kUs1976GasConstant) * tm));
+  s.temperature_K = static_cast<double>(tm);  // molecular-scale; M/M0 above 80 km not tested here
   return s;
 }
 
 }  // namespace
 
-// NOTE: the bound comes from the two forms' own rounding: ln's, about 1.1e-16 absolute, times the
-// exponent |k| ≤ 34.2 gives 3.8e-15 relative in p, and exp and the reference's pow add an ulp or
-// two; 2e-14 (6e-15 measured). The density divides by the same T_M in both forms.
+// NOTE: the bound is a few ulp: the polynomials' truncation is below 1e-18 (atmosphere.cpp), their
+// nodes are the long-double formula rounded once, and their evaluation and the density's
+// M0 / (R* T_M) round a few times more; 1e-15 (3.1e-16 in p, measured). The closed form this
+// replaced, p_b exp(k ln(T_M / T_b)) in double, was 7.1e-15 off (ln's rounding times |k| ≤ 34.2).
 TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaToRounding) {
   const Us1976Atmosphere atm;
+  // NOTE: where long double is double (not on Debian's x86-64 or arm64), both the tables and the
+  // reference carry the double logarithm's 4e-15.
+  const double bound = std::numeric_limits<long double>::digits > 53 ? 1e-15 : 2e-14;
   std::vector<double> heights;
   for (double z = -5000.0; z <= 86000.0; z += 7.3) heights.push_back(z);
   // Layer bases (geometric) and their floating-point neighbours, on both sides.
@@ -666,15 +679,17 @@ TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaToRounding) {
     const double er = std::fabs(got.density_kg_m3 / want.density_kg_m3 - 1.0);
     worst_p = std::max(worst_p, ep);
     worst_rho = std::max(worst_rho, er);
-    EXPECT_LE(ep, 2e-14) << "p at z = " << z;
-    EXPECT_LE(er, 2e-14) << "rho at z = " << z;
+    EXPECT_LE(ep, bound) << "p at z = " << z;
+    EXPECT_LE(er, bound) << "rho at z = " << z;
     // The molecular-scale temperature (through the speed of sound) is formed exactly as before:
     // only the square root of a and its square back round (a few ulp).
     EXPECT_NEAR(molecular_temperature(got), want.temperature_K, 2e-15 * want.temperature_K)
         << "T_M at z = " << z;
   }
-  std::printf("US 1976 < 86 km, exp/log form vs pow: worst rel. p %.2e, rho %.2e (%zu heights)\n",
-              worst_p, worst_rho, heights.size());
+  std::printf(
+      "US 1976 < 86 km, polynomials vs the printed formula: worst rel. p %.2e, rho %.2e "
+      "(%zu heights)\n",
+      worst_p, worst_rho, heights.size());
 }
 
 }  // namespace ascent
@@ -684,8 +699,9 @@ namespace {
 
 // The closed-form dρ/dz of US 1976 below 86 km against a central difference of the densities,
 // away from the layer bases where the derivative jumps. Step δ = 0.05 m: truncation (δ/H)²/6 ≈
-// 1e-11 relative (H ≈ 6 km the density scale height); the densities' own error (≈ 6e-15 relative,
-// the exp/log pressure form) is divided by δ/H, ≈ 1.5e-9 relative. Hence 5e-9 (7e-10 measured).
+// 1e-11 relative (H ≈ 6 km the density scale height); the densities' rounding is divided by
+// 2δ/H ≈ 1.7e-5. Hence 2e-9 (3.6e-10 measured; 7.3e-10 with the closed-form pressure this
+// replaced, whose rounding was 7e-15).
 TEST(AtmosphereUs1976, DensityGradientAgreesWithADifferenceOfDensities) {
   const Us1976Atmosphere us76;
   const double r0 = kUs1976EarthRadius;
@@ -698,7 +714,7 @@ TEST(AtmosphereUs1976, DensityGradientAgreesWithADifferenceOfDensities) {
     const double d = 0.05;
     const double numeric = (us76.at(z + d).density_kg_m3 - us76.at(z - d).density_kg_m3) / (2 * d);
     const double closed = us76.at(z).density_gradient_kg_m4;
-    EXPECT_NEAR(closed, numeric, 5e-9 * std::abs(numeric)) << z;
+    EXPECT_NEAR(closed, numeric, 2e-9 * std::abs(numeric)) << z;
   }
   // Below the model's floor the state is held, so the density does not change.
   EXPECT_EQ(us76.at(-6000.0).density_gradient_kg_m4, 0.0);

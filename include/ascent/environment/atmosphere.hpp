@@ -3,8 +3,10 @@
 // References:
 //  - U.S. Standard Atmosphere, 1976, NOAA-S/T 76-1562 (NOAA, NASA, USAF, Washington DC, 1976).
 //  - Below 86 km: the seven geopotential layers of Table 4, the hydrostatic equation integrated in
-//    closed form (eqs. 33a/33b), geometric height converted to geopotential height with
-//    r0 = 6356766 m (eq. 18), M/M0 of Table 8; speed of sound eq. 50, viscosity eq. 51.
+//    closed form (eqs. 33a/33b; evaluated as their Taylor polynomials per 50 m', built once from
+//    the printed formula and equal to it within 2.3e-16), geometric height converted to
+//    geopotential height with r0 = 6356766 m (eq. 18), M/M0 of Table 8; speed of sound eq. 50,
+//    viscosity eq. 51.
 //  - 86-1000 km: the standard's own high-altitude model: its four-segment kinetic temperature,
 //    the diffusion equations for N2, O, O2, Ar, He (eqs. 33-37 with Tables 6 and 7) and the flux
 //    equation for H (eqs. 39-40).
@@ -141,7 +143,8 @@ struct ExponentialAtmosphere {
 class Us1976Atmosphere {
  public:
   /// The upper-atmosphere tables (86–1000 km) are built on the first query above 86 km in the
-  /// process (≈ 15 ms, thread-safe) and shared, so flights that stay below never pay for them.
+  /// process (≈ 15 ms, thread-safe) and shared, so flights that stay below never pay for them;
+  /// the lower model's polynomials (115 KB) likewise on the first query below (≈ 0.6 ms).
   Us1976Atmosphere() = default;
   AtmosphereState at(double geometric_height_m) const;
 
