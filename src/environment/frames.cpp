@@ -54,6 +54,8 @@ Geodesy::Geodesy(const Planet& planet)
   ep2_b_ = ep2_ * b_scaled_;
   e2_a_b3_ = e2_ * a_scaled_ * b2_scaled_ * b_scaled_;
   e2_a4_ = e2_ * a2_scaled_ * a2_scaled_;
+  one_step_below_R2_ = a2_scaled_ * (1.0 + kOneStepShell) * (1.0 + kOneStepShell);
+  one_step_above_R2_ = b2_scaled_ * (1.0 - kOneStepShell) * (1.0 - kOneStepShell);
 }
 
 Vec3 Geodesy::to_pcpf(const Geodetic& g) const {
@@ -139,11 +141,17 @@ LocalVertical Geodesy::local_vertical(const Vec3& r) const {
   double num = Z * n3 + ep2_b_ * (s * s * s);
   double D = n3 - e2_a_b3_ * P2;
   // Step 2, from (c, s) = (A den, B num) = (A P D, B num).
-  s = b_scaled_ * num;
-  n2 = a2_scaled_ * P2 * (D * D) + s * s;
-  n3 = n2 * std::sqrt(n2);
-  num = Z * n3 + ep2_b_ * (s * s * s);
-  D = n3 - e2_a4_ * P2 * (D * D * D);
+  // NOTE: the first step's start is exact on the ellipsoid, and its error grows with the height
+  // squared: near the surface the second step changes the latitude by less than 1e-12 and the
+  // height not at all (the height's error is second order in the latitude's). Skipping it there
+  // takes a square root off the chain, 30% of the call's latency (Calisto's whole flight).
+  if (!(R2 > one_step_above_R2_ && R2 < one_step_below_R2_)) {
+    s = b_scaled_ * num;
+    n2 = a2_scaled_ * P2 * (D * D) + s * s;
+    n3 = n2 * std::sqrt(n2);
+    num = Z * n3 + ep2_b_ * (s * s * s);
+    D = n3 - e2_a4_ * P2 * (D * D * D);
+  }
   // (cos φ, sin φ) ∝ (P D, num).
   const double den2 = P2 * (D * D), num2 = num * num;
   const double inv_n = 1.0 / std::sqrt(den2 + num2);

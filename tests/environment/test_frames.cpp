@@ -82,18 +82,34 @@ TEST(Geodesy, RejectsNonFiniteInput) {
   EXPECT_THROW(geo.height(Vec3(1, INFINITY, 1)), DomainError);
 }
 
+namespace {
+
+// Whether local_vertical takes one Bowring step at r: b (1 − 2e-3) < |r| < a (1 + 2e-3).
+bool in_one_step_shell(const Planet& planet, const Vec3& r) {
+  return planet.flattening > 0.0 && r.norm() > planet.polar_radius_m() * (1.0 - 2e-3) &&
+         r.norm() < planet.equatorial_radius_m * (1.0 + 2e-3);
+}
+
+// The bound on the sines of the latitude within that shell (frames.hpp): one step's error grows
+// with the flattening (6e-13 measured on the Earth, 8e-12 on Mars).
+double one_step_sines_bound(const Planet& planet) { return planet.name == "mars" ? 1e-11 : 1e-12; }
+
+}  // namespace
+
 TEST(Geodesy, FastLocalVerticalAgreesWithGeographicLib) {
   for (const Planet& planet : {earth_wgs84(), mars(), spherical_earth()}) {
     const Geodesy geo(planet);
-    double worst_h = 0.0, worst_s = 0.0;
+    double worst_h = 0.0, worst_s = 0.0, worst_s_shell = 0.0;
     for (double lat = -90.0; lat <= 90.0; lat += 7.5) {
       for (double lon : {-180.0, -33.0, 0.0, 101.0}) {
         for (double h : {-10e3, 0.0, 1400.0, 35e3, 400e3, 1000e3, 10000e3}) {
           const Geodetic g{lat * kDegToRad, lon * kDegToRad, h};
-          const LocalVertical v = geo.local_vertical(geo.to_pcpf(g));
+          const Vec3 r = geo.to_pcpf(g);
+          const LocalVertical v = geo.local_vertical(r);
           worst_h = std::max(worst_h, std::abs(v.height_m - h));
-          worst_s = std::max({worst_s, std::abs(v.sin_latitude - std::sin(g.latitude_rad)),
-                              std::abs(v.cos_latitude - std::cos(g.latitude_rad))});
+          double& worst = in_one_step_shell(planet, r) ? worst_s_shell : worst_s;
+          worst = std::max({worst, std::abs(v.sin_latitude - std::sin(g.latitude_rad)),
+                            std::abs(v.cos_latitude - std::cos(g.latitude_rad))});
           if (std::abs(lat) < 90.0) {
             EXPECT_NEAR(v.sin_longitude, std::sin(g.longitude_rad), 1e-15);
             EXPECT_NEAR(v.cos_longitude, std::cos(g.longitude_rad), 1e-15);
@@ -104,6 +120,7 @@ TEST(Geodesy, FastLocalVerticalAgreesWithGeographicLib) {
     // NOTE: the bound is rounding of GeographicLib's own forward (≈ 1e-9 m at 10 000 km).
     EXPECT_LT(worst_h, 1e-8) << planet.name;
     EXPECT_LT(worst_s, 1e-15) << planet.name;
+    EXPECT_LT(worst_s_shell, one_step_sines_bound(planet)) << planet.name;
   }
   const Geodesy geo(earth_wgs84());
   const LocalVertical pole = geo.local_vertical(Vec3(0, 0, -6356752.314245 - 100.0));
@@ -111,12 +128,34 @@ TEST(Geodesy, FastLocalVerticalAgreesWithGeographicLib) {
   EXPECT_EQ(pole.sin_latitude, -1.0);
 }
 
+// Across the edges of the shell where one Bowring step is taken (frames.hpp), on both sides of
+// each: the height is continuous to rounding and the sines jump by less than the shell's bound.
+TEST(Geodesy, FastLocalVerticalIsSeamlessAtTheOneStepShellEdges) {
+  for (const Planet& planet : {earth_wgs84(), mars()}) {
+    const Geodesy geo(planet);
+    for (double lat = -90.0; lat <= 90.0; lat += 2.5) {
+      const Vec3 dir = geo.to_pcpf({lat * kDegToRad, 0.7, 0.0}).normalized();
+      for (double edge :
+           {planet.polar_radius_m() * (1.0 - 2e-3), planet.equatorial_radius_m * (1.0 + 2e-3)}) {
+        const Vec3 below = edge * (1.0 - 1e-13) * dir, above = edge * (1.0 + 1e-13) * dir;
+        ASSERT_NE(in_one_step_shell(planet, below), in_one_step_shell(planet, above));
+        const LocalVertical a = geo.local_vertical(below), b = geo.local_vertical(above);
+        const Geodetic ref = geo.to_geodetic(below);
+        EXPECT_NEAR(a.height_m, ref.height_m, 1e-8) << planet.name << " " << lat;
+        EXPECT_NEAR(b.height_m - a.height_m, (above - below).norm(), 1e-8);
+        EXPECT_NEAR(a.sin_latitude, b.sin_latitude, one_step_sines_bound(planet));
+        EXPECT_NEAR(a.cos_latitude, b.cos_latitude, one_step_sines_bound(planet));
+      }
+    }
+  }
+}
+
 TEST(Geodesy, FastLocalVerticalDenseSweepAndFarAndNearPoints) {
   // A denser sweep than above (every 1.5° of latitude, heights to the Moon's distance) against
   // GeographicLib's exact reverse; the homogeneous form must keep Bowring's accuracy everywhere.
   for (const Planet& planet : {earth_wgs84(), mars()}) {
     const Geodesy geo(planet);
-    double worst_h = 0.0, worst_s = 0.0;
+    double worst_h = 0.0, worst_s = 0.0, worst_s_shell = 0.0;
     for (double lat = -89.25; lat <= 89.25; lat += 1.5) {
       for (double lon : {-179.9, -90.0, 12.5, 77.7}) {
         for (double h : {-20e3, -1.0, 0.0, 0.5, 100.0, 5e3, 12e3, 86e3, 2e6, 36e6, 384e6}) {
@@ -129,8 +168,9 @@ TEST(Geodesy, FastLocalVerticalDenseSweepAndFarAndNearPoints) {
           EXPECT_LE(dh, 1e-8 + 1e-15 * std::abs(ref.height_m))
               << planet.name << " " << lat << " " << lon << " " << h;
           if (std::abs(h) < 1e7) worst_h = std::max(worst_h, dh);
-          worst_s = std::max({worst_s, std::abs(v.sin_latitude - std::sin(ref.latitude_rad)),
-                              std::abs(v.cos_latitude - std::cos(ref.latitude_rad))});
+          double& worst = in_one_step_shell(planet, r) ? worst_s_shell : worst_s;
+          worst = std::max({worst, std::abs(v.sin_latitude - std::sin(ref.latitude_rad)),
+                            std::abs(v.cos_latitude - std::cos(ref.latitude_rad))});
           EXPECT_NEAR(v.sin_latitude * v.sin_latitude + v.cos_latitude * v.cos_latitude, 1.0,
                       1e-15);
         }
@@ -138,6 +178,7 @@ TEST(Geodesy, FastLocalVerticalDenseSweepAndFarAndNearPoints) {
     }
     EXPECT_LT(worst_h, 1e-8) << planet.name;
     EXPECT_LT(worst_s, 1e-15) << planet.name;
+    EXPECT_LT(worst_s_shell, one_step_sines_bound(planet)) << planet.name;
   }
   // Beyond |r| = 1e10 and within 1e-10 of the centre, in units of 2^22 m (WGS-84's scale), the
   // normalised iteration takes over: the two forms agree across the switch, never NaN.

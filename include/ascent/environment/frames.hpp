@@ -101,12 +101,15 @@ class Geodesy {
   /// Height above the reference surface only (what the atmosphere needs).
   double height(const Vec3& r_pcpf_m) const;
   /// Height (m) and local vertical (sines and cosines) at r (PCPF, m) for the right-hand side:
-  /// Bowring's (1976) parametric-latitude iteration, taken twice, trigonometry-free, in a
-  /// homogeneous form with 5 square roots and 3 divisions, 3 square roots and 1 division of them
-  /// on the dependency chain (≈ 18 ns a call, ≈ 45 ns as a chain, against ≈ 150 ns for the
-  /// general reverse). Agrees with GeographicLib to < 1e-8 m in height and < 1e-15 in the sines
-  /// from −10 km to 10 000 km (tested), and with the normalised iteration to rounding. On the
-  /// polar axis: latitude ±90°, longitude 0.
+  /// Bowring's (1976) parametric-latitude iteration, trigonometry-free, in a homogeneous form:
+  /// taken twice (5 square roots and 3 divisions, 3 square roots and 1 division of them on the
+  /// dependency chain: ≈ 45 ns as a chain, against ≈ 150 ns for the general reverse), and once
+  /// within the shell b (1 − 2e-3) < |r| < a (1 + 2e-3) (Earth: about −34 to +13 km at the
+  /// equator, −13 to +34 km at the poles), where the second step moves the latitude by less than
+  /// 1e-12 (≈ 32 ns as a chain). Agrees with GeographicLib to < 1e-8 m in height from −10 km to
+  /// 10 000 km; in the sines to < 1e-15 outside the shell, < 1e-12 inside it on the Earth
+  /// (6e-13 measured) and < 1e-11 on Mars (8e-12), 6 µm and 34 µm along the ground (tested);
+  /// and with the normalised iteration to rounding. On the polar axis: latitude ±90°, longitude 0.
   LocalVertical local_vertical(const Vec3& r_pcpf_m) const;
   /// PCPF → NED at the geodetic position of r (on a flat planet: (north, east, down) axes).
   Mat3 C_ned_pcpf_at(const Vec3& r_pcpf_m) const;
@@ -130,6 +133,11 @@ class Geodesy {
   double a_scaled_ = 1.0, b_scaled_ = 1.0;            ///< a and b times scale_ (dimensionless)
   double a2_scaled_ = 1.0, b2_scaled_ = 1.0;          ///< their squares
   double ep2_b_ = 0.0, e2_a_b3_ = 0.0, e2_a4_ = 0.0;  ///< e'² B, e² A B³, e² A⁴ (scaled)
+  /// Within b (1 − kOneStepShell) < |r| < a (1 + kOneStepShell) one Bowring step is enough
+  /// (see local_vertical).
+  static constexpr double kOneStepShell = 2e-3;
+  double one_step_below_R2_ = 0.0;  ///< (a (1 + kOneStepShell))², scaled
+  double one_step_above_R2_ = 0.0;  ///< (b (1 − kOneStepShell))², scaled
 };
 
 }  // namespace ascent
