@@ -70,14 +70,16 @@ void study(const std::string& dir, const Case& c) {
   // The tolerance under parachutes alone, the default one elsewhere.
   std::printf(
       "\n| parachute tolerance | evaluations | apogee height error [m] | impact point error [m] "
-      "|\n|---|---|---|---|\n");
-  for (double tol : {1e-7, 1e-6, 1e-5, 1e-4, 3e-4, 1e-3}) {
+      "| impact time error [s] | impact speed error [m/s] |\n|---|---|---|---|---|---|\n");
+  for (double tol : {1e-7, 1e-6, 1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2}) {
     MissionSettings m = base;
     m.integrator.parachute_relative_tolerance = m.integrator.parachute_absolute_tolerance = tol;
     const FlightResult r = simulate(m);
-    std::printf("| %.0e | %ld | %.3e | %.3e |\n", tol, r.statistics.rhs_evaluations,
+    std::printf("| %.0e | %ld | %.3e | %.3e | %.3e | %.3e |\n", tol, r.statistics.rhs_evaluations,
                 r.summary.apogee->height_m - ref.summary.apogee->height_m,
-                (r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm());
+                (r.summary.impact->r_pcpf_m - ref.summary.impact->r_pcpf_m).norm(),
+                r.summary.impact->time_s - ref.summary.impact->time_s,
+                r.summary.impact->speed_m_s - ref.summary.impact->speed_m_s);
   }
 }
 

@@ -69,25 +69,25 @@ TEST(CalistoFlight, EventsSamplesMassAndLandingAreConsistent) {
 
 namespace {
 
-// Both flights reach the same apogee bit for bit, and a lands within 2 cm of the reference. NOTE:
+// Both flights reach the same apogee bit for bit, and a lands within 10 cm of the reference. NOTE:
 // the reference (all-DOPRI5 at 1e-11) is itself within 4e-6 m of the 1e-13 one; what the bound
-// holds to is the default parachute tolerance's own error, 6.5 mm measured (docs/performance.md),
-// with a factor of about 3 for other step sequences, far inside the study's 1 m criterion.
+// holds to is the default parachute tolerance's own error, 3.8 cm measured (docs/performance.md),
+// with a factor of about 2.5 for other step sequences, ten times inside the study's 1 m criterion.
 void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResult& b,
                                          const FlightResult& reference) {
   ASSERT_TRUE(a.summary.impact && b.summary.impact && reference.summary.impact);
   EXPECT_EQ(a.summary.apogee->time_s, b.summary.apogee->time_s);
   EXPECT_EQ(a.summary.apogee->height_m, b.summary.apogee->height_m);
-  EXPECT_LT((a.summary.impact->r_pcpf_m - reference.summary.impact->r_pcpf_m).norm(), 0.02);
+  EXPECT_LT((a.summary.impact->r_pcpf_m - reference.summary.impact->r_pcpf_m).norm(), 0.1);
 }
 
 }  // namespace
 
 // Under a parachute the flight switches to ROS34PW2 once the descent has settled (the settled
 // descent is stiff: DOPRI5's step is held near 3.3 V_t/(2g) by stability). Against an all-DOPRI5
-// flight at 1e-11, the default flight lands within 2 cm, 2 cm / 5.2 m/s in time (6.5 mm and
-// 0.67 ms measured; see expect_same_ascent_and_landing_near). Far fewer evaluations, and the
-// ascent is the same flight bit for bit.
+// flight at 1e-11, the default flight lands within 10 cm, 10 cm / 5.2 m/s in time (3.8 cm and
+// 1.2 ms measured; see expect_same_ascent_and_landing_near). Far fewer evaluations (574 against
+// 2042), and the ascent is the same flight bit for bit.
 TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings explicit_only = m;
@@ -97,19 +97,19 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   const FlightResult r = simulate(m), e = simulate(explicit_only), ref = simulate(reference);
   expect_same_ascent_and_landing_near(r, e, ref);
   ASSERT_TRUE(r.summary.impact && ref.summary.impact);
-  EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.02 / 5.2);
+  EXPECT_NEAR(r.summary.impact->time_s, ref.summary.impact->time_s, 0.1 / 5.2);
   // The settled terminal speed. NOTE: a regression bound, not one derived from the tolerance:
   // L-stable steps annihilate earlier errors, so what remains is the last step's local error,
-  // which the parachute tolerance lets be as large as 4e-2 m/s (1e-4 of ICP velocity components
-  // near 400 m/s); measured 4.9e-5 m/s, bound at twenty times that.
+  // which the parachute tolerance lets be as large as 0.4 m/s (1e-3 of ICP velocity components
+  // near 400 m/s); measured 6.9e-5 m/s (4.9e-5 at 1e-4), bound at about fifteen times that.
   EXPECT_NEAR(r.summary.impact->speed_m_s, ref.summary.impact->speed_m_s, 1e-3);
   EXPECT_LT(r.statistics.rhs_evaluations, 0.7 * e.statistics.rhs_evaluations);
 }
 
-// The parachute tolerances (default 1e-4) take over at the first opening, after apogee here: the
+// The parachute tolerances (default 1e-3) take over at the first opening, after apogee here: the
 // ascent is the same flight bit for bit as with 1e-7 throughout, the impact point stays within
-// 2 cm of the 1e-11 reference (6.5 mm measured against 0.6 mm; docs/performance.md) and the flight
-// needs fewer evaluations (617 against 1035 measured).
+// 10 cm of the 1e-11 reference (3.8 cm measured against 0.6 mm; docs/performance.md) and the
+// flight needs fewer evaluations (574 against 1035 measured).
 TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings tight = m;
