@@ -143,10 +143,9 @@ LocalVertical Geodesy::local_vertical(const Vec3& r) const {
   // Step 2, from (c, s) = (A den, B num) = (A P D, B num).
   // NOTE: the first step's start is exact on the ellipsoid, and its error grows with the height
   // squared: near the surface the second step changes the latitude by less than 1e-12 on the
-  // Earth (1e-11 on Mars) and the
-  // height not at all (the height's error is second order in the latitude's). Skipping it there
-  // takes a square root off the chain, 43 → 31 ns of the call's latency; Calisto's whole flight
-  // stays inside the shell.
+  // Earth (1e-11 on Mars) and the height not at all (the height's error is second order in the
+  // latitude's). Skipping it there takes a square root off the chain, 43 → 31 ns of the call's
+  // latency; Calisto's whole flight stays inside the shell.
   if (!(R2 > one_step_above_R2_ && R2 < one_step_below_R2_)) {
     s = b_scaled_ * num;
     n2 = a2_scaled_ * P2 * (D * D) + s * s;
