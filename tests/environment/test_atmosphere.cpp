@@ -670,6 +670,13 @@ TEST(AtmosphereUs1976, PressureFormulationMatchesThePrintedFormulaToRounding) {
                      zb + 1e-3, zb - 0.5, zb + 0.5})
       heights.push_back(z);
   }
+  // The polynomials' interval edges (every 50 m') and their neighbours: the index may round to
+  // either interval there (atmosphere.cpp), and both must agree with the formula.
+  for (double H = -5000.0; H <= 84850.0; H += 50.0) {
+    const double zb = geometric_from_geopotential(H);
+    for (double z : {zb, std::nextafter(zb, -1e300), std::nextafter(zb, 1e300)})
+      if (z >= -5000.0 && z <= 86000.0) heights.push_back(z);
+  }
   heights.push_back(-5000.0);
   heights.push_back(86000.0);
   double worst_p = 0.0, worst_rho = 0.0;
