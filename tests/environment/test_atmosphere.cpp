@@ -706,9 +706,11 @@ namespace {
 
 // The closed-form dρ/dz of US 1976 below 86 km against a central difference of the densities,
 // away from the layer bases where the derivative jumps. Step δ = 0.05 m: truncation (δ/H)²/6 ≈
-// 1e-11 relative (H ≈ 6 km the density scale height); the densities' rounding is divided by
-// 2δ/H ≈ 1.7e-5. Hence 2e-9 (3.6e-10 measured; 7.3e-10 with the closed-form pressure this
-// replaced, whose rounding was 7e-15).
+// 1e-11 relative (H ≈ 6 km the density scale height); the densities' rounding (a few 1e-16) over
+// 2δ/H ≈ 1.7e-5, a few 1e-11; and, largest, the heights' own: z ± δ and its geopotential height
+// round to an ulp of z (1.5e-11 m near 86 km), an error of the step 2δ = 0.1 m of 1.5e-10 at each
+// end. Hence 2e-9 (3.6e-10 measured, at 83 km; 7.3e-10 with the closed-form pressure this
+// replaced, whose own rounding was 7e-15).
 TEST(AtmosphereUs1976, DensityGradientAgreesWithADifferenceOfDensities) {
   const Us1976Atmosphere us76;
   const double r0 = kUs1976EarthRadius;

@@ -84,10 +84,11 @@ TEST(Geodesy, RejectsNonFiniteInput) {
 
 namespace {
 
-// Whether local_vertical takes one Bowring step at r: b (1 − 2e-3) < |r| < a (1 + 2e-3).
+// Whether local_vertical takes one Bowring step at r (Geodesy::kOneStepShell).
 bool in_one_step_shell(const Planet& planet, const Vec3& r) {
-  return planet.flattening > 0.0 && r.norm() > planet.polar_radius_m() * (1.0 - 2e-3) &&
-         r.norm() < planet.equatorial_radius_m * (1.0 + 2e-3);
+  return planet.flattening > 0.0 &&
+         r.norm() > planet.polar_radius_m() * (1.0 - Geodesy::kOneStepShell) &&
+         r.norm() < planet.equatorial_radius_m * (1.0 + Geodesy::kOneStepShell);
 }
 
 // The bound on the sines of the latitude within that shell (frames.hpp): one step's error grows
@@ -135,8 +136,8 @@ TEST(Geodesy, FastLocalVerticalIsSeamlessAtTheOneStepShellEdges) {
     const Geodesy geo(planet);
     for (double lat = -90.0; lat <= 90.0; lat += 2.5) {
       const Vec3 dir = geo.to_pcpf({lat * kDegToRad, 0.7, 0.0}).normalized();
-      for (double edge :
-           {planet.polar_radius_m() * (1.0 - 2e-3), planet.equatorial_radius_m * (1.0 + 2e-3)}) {
+      for (double edge : {planet.polar_radius_m() * (1.0 - Geodesy::kOneStepShell),
+                          planet.equatorial_radius_m * (1.0 + Geodesy::kOneStepShell)}) {
         const Vec3 below = edge * (1.0 - 1e-13) * dir, above = edge * (1.0 + 1e-13) * dir;
         ASSERT_NE(in_one_step_shell(planet, below), in_one_step_shell(planet, above));
         const LocalVertical a = geo.local_vertical(below), b = geo.local_vertical(above);

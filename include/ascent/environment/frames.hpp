@@ -116,6 +116,10 @@ class Geodesy {
 
   const Planet& planet() const { return planet_; }
 
+  /// Within b (1 − kOneStepShell) < |r| < a (1 + kOneStepShell) local_vertical takes one Bowring
+  /// step (see there).
+  static constexpr double kOneStepShell = 2e-3;
+
  private:
   /// The Bowring iteration with (β, φ) normalised at every step, for the positions (|r| beyond
   /// 1e10 a, or within 1e-10 a of the centre) whose homogeneous form could leave the double range.
@@ -133,11 +137,8 @@ class Geodesy {
   double a_scaled_ = 1.0, b_scaled_ = 1.0;            ///< a and b times scale_ (dimensionless)
   double a2_scaled_ = 1.0, b2_scaled_ = 1.0;          ///< their squares
   double ep2_b_ = 0.0, e2_a_b3_ = 0.0, e2_a4_ = 0.0;  ///< e'² B, e² A B³, e² A⁴ (scaled)
-  /// Within b (1 − kOneStepShell) < |r| < a (1 + kOneStepShell) one Bowring step is enough
-  /// (see local_vertical).
-  static constexpr double kOneStepShell = 2e-3;
-  double one_step_below_R2_ = 0.0;  ///< (a (1 + kOneStepShell))², scaled
-  double one_step_above_R2_ = 0.0;  ///< (b (1 − kOneStepShell))², scaled
+  double one_step_below_R2_ = 0.0;                    ///< (a (1 + kOneStepShell))², scaled
+  double one_step_above_R2_ = 0.0;                    ///< (b (1 − kOneStepShell))², scaled
 };
 
 }  // namespace ascent
