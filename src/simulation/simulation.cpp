@@ -55,7 +55,8 @@ namespace {
 struct StepEndForces {
   double t = std::numeric_limits<double>::quiet_NaN();
   State x{};
-  ForceSample f;  ///< in ICP axes (off the rail only)
+  ForceSample f;      ///< in ICP axes (off the rail only)
+  Vec3 a_icp_m_s2{};  ///< the inertial acceleration built from them
 };
 
 struct CartesianSystem {
@@ -79,6 +80,7 @@ struct CartesianSystem {
     model->cartesian_rhs(x, dxdt, t, &step_end_forces->f);
     step_end_forces->t = t;
     step_end_forces->x = x;
+    step_end_forces->a_icp_m_s2 = Vec3(dxdt[3], dxdt[4], dxdt[5]);
   }
   void jacobian(const State& x, double t, Eigen::Matrix<double, 7, 7>& J) const {
     ++*evaluations;  // NOTE: about one force evaluation
@@ -458,7 +460,30 @@ class FlightRunner {
   }
 
   // ---- switching functions ----------------------------------------------------------------
-  double switching_function(const StateEvent& e, double t, const State& x) {
+  struct PointData;
+  struct Kinematics {
+    double height_m;     ///< geodetic, above the ellipsoid
+    double height_rate;  ///< m/s
+  };
+
+  // One instant (t, x) at which switching functions are evaluated. What they read there is worked
+  // out once, by the first that needs it, and shared by the others: the height and height rate,
+  // and the point's data (forces), held by point()'s cache while its generation is current.
+  // NOTE: in place of a look-up of the cache by (t, x) in every switching function, which compared
+  // the state again for each armed event. With the step end's own acceleration in
+  // dynamic_pressure_rate: a Calisto flight's instructions 1.021 M → 0.981 M (callgrind).
+  struct Instant {
+    double t;
+    const State& x;
+    const PointData* point = nullptr;
+    long point_generation = -1;
+    bool has_kinematics = false;
+    Kinematics kinematics{};
+  };
+
+  double switching_function(const StateEvent& e, Instant& at) {
+    const double t = at.t;
+    const State& x = at.x;
     switch (e.kind) {
       case Switch::liftoff:
         return model_.rail_acceleration(t, x);
@@ -470,18 +495,18 @@ class FlightRunner {
       case Switch::insertion:
         return insertion_function(x);
       case Switch::apogee:
-        return kinematics(t, x).height_rate;
+        return kinematics(at).height_rate;
       case Switch::fairing_height:
-        return kinematics(t, x).height_m - mission_.vehicle.fairing.value;
+        return kinematics(at).height_m - mission_.vehicle.fairing.value;
       case Switch::impact:
-        return kinematics(t, x).height_m - model_.ground_height_m();
+        return kinematics(at).height_m - model_.ground_height_m();
       case Switch::parachute_height:
-        return kinematics(t, x).height_m - model_.ground_height_m() -
+        return kinematics(at).height_m - model_.ground_height_m() -
                mission_.vehicle.parachutes[static_cast<std::size_t>(e.index)].value;
       default:
         break;
     }
-    const PointData& p = point(t, x);
+    const PointData& p = point(at);
     switch (e.kind) {
       case Switch::mach_one:
         return p.f.mach - 1.0;
@@ -505,26 +530,26 @@ class FlightRunner {
     }
   }
 
-  struct Kinematics {
-    double height_m;     ///< geodetic, above the ellipsoid
-    double height_rate;  ///< m/s
-  };
-
   // Height and height rate, from the point's data where it is at hand (the point's cache, or a step
   // end's forces), else from the position and velocity alone: the switching functions of heights
   // and of apogee need no forces, which saves three quarters of each of their evaluations while an
   // event of theirs is located.
-  Kinematics kinematics(double t, const State& x) {
-    if ((cache_.t == t && cache_.x == x) || step_end_forces_at(t, x)) {
-      const PointData& p = point(t, x);
-      return {p.f.local.height_m, p.height_rate};
+  const Kinematics& kinematics(Instant& at) {
+    if (at.has_kinematics) return at.kinematics;
+    at.has_kinematics = true;
+    if (at.point_generation == cache_generation_ || (cache_.t == at.t && cache_.x == at.x) ||
+        step_end_forces_at(at.t, at.x)) {
+      const PointData& p = point(at);
+      at.kinematics = {p.f.local.height_m, p.height_rate};
+      return at.kinematics;
     }
     Vec3 r, v;
-    position_and_velocity(t, x, r, v);
+    position_and_velocity(at.t, at.x, r, v);
     const LocalVertical local = model_.geodesy().local_vertical(r);
     Vec3 e, n, up;
     model_.enu_axes(local, e, n, up);
-    return {local.height_m, v.dot(up)};
+    at.kinematics = {local.height_m, v.dot(up)};
+    return at.kinematics;
   }
 
   // NOTE: off the rail the position, the Earth-relative velocity and the forces are in ICP axes,
@@ -538,6 +563,10 @@ class FlightRunner {
     Vec3 r_m = Vec3::Zero(), v_rel_m_s = Vec3::Zero();
     ForceSample f;
     double height_rate = 0.0;
+    /// The right-hand side's inertial acceleration where the point is a step's end (off the
+    /// rail), built from the same forces.
+    bool has_inertial_acceleration = false;
+    Vec3 a_icp_m_s2 = Vec3::Zero();
   };
 
   // NOTE: several switching functions share one force evaluation per point. The cache holds forces
@@ -549,17 +578,29 @@ class FlightRunner {
 
   const PointData& point(double t, const State& x) {
     if (cache_.t == t && cache_.x == x) return cache_;
+    ++cache_generation_;
     cache_.t = t;
     cache_.x = x;
     position_and_velocity(t, x, cache_.r_m, cache_.v_rel_m_s);
-    if (step_end_forces_at(t, x))
+    cache_.has_inertial_acceleration = step_end_forces_at(t, x);
+    if (cache_.has_inertial_acceleration) {
       cache_.f = step_end_forces_.f;
-    else
+      cache_.a_icp_m_s2 = step_end_forces_.a_icp_m_s2;
+    } else {
       cache_.f = model_.forces(t, cache_.r_m, cache_.v_rel_m_s);
+    }
     Vec3 e, n, up;
     model_.enu_axes(cache_.f.local, e, n, up);
     cache_.height_rate = cache_.v_rel_m_s.dot(up);
     return cache_;
+  }
+
+  const PointData& point(Instant& at) {
+    if (at.point_generation != cache_generation_) {
+      at.point = &point(at.t, at.x);
+      at.point_generation = cache_generation_;
+    }
+    return *at.point;
   }
 
   // q̇ = ½ V² (dρ/dh) ḣ + ρ v_air · (a_rel − (dw/dh) ḣ), by the chain rule.
@@ -573,7 +614,11 @@ class FlightRunner {
                             : (mission_.atmosphere.at(h + dh).density_kg_m3 -
                                mission_.atmosphere.at(h - dh).density_kg_m3) /
                                   (2.0 * dh);
-    Vec3 a_air = model_.relative_acceleration(p.f, p.r_m, p.v_rel_m_s, x[6]);
+    // NOTE: at a step's end the right-hand side's own acceleration, from the same forces: the
+    // gravitation is not evaluated again (bit for bit the same sum).
+    Vec3 a_air = p.has_inertial_acceleration
+                     ? model_.relative_from_inertial_acceleration(p.a_icp_m_s2, p.r_m, p.v_rel_m_s)
+                     : model_.relative_acceleration(p.f, p.r_m, p.v_rel_m_s, x[6]);
     // NOTE: a uniform wind adds nothing here; its difference would cost two wind evaluations.
     if (!mission_.wind.is_uniform()) {
       const Vec2 dw = (mission_.wind.velocity_en(h + dh) - mission_.wind.velocity_en(h - dh)) /
@@ -621,6 +666,7 @@ class FlightRunner {
   }
 
   void invalidate_point_cache() {
+    ++cache_generation_;
     cache_.t = std::numeric_limits<double>::quiet_NaN();
     step_end_forces_.t = std::numeric_limits<double>::quiet_NaN();
   }
@@ -651,9 +697,10 @@ class FlightRunner {
     integ.initialize(sys, flight_path ? model_.cartesian_to_flight_path(t, x) : x, t,
                      only_kinks_since_last_segment_, kind);
     only_kinks_since_last_segment_ = true;
+    Instant start{t, x};
     for (StateEvent& e : events_)
       if (e.armed) {
-        const int s = sign_of(switching_function(e, t, x));
+        const int s = sign_of(switching_function(e, start));
         if (s != 0) e.sign = s;
       }
     const double t_stop = next_time_event();
@@ -677,10 +724,11 @@ class FlightRunner {
         const double b = k == n_sub ? t1 : t0 + (t1 - t0) * k / n_sub;
         integ.state_at(b, xi);
         const State xb = to_cart(b, xi);
+        Instant at_b{b, xb};
         // NOTE: each switching function is evaluated once per sub-sample, for detection and for
         // the sign kept for the next one.
         for (std::size_t i = 0; i < events_.size(); ++i)
-          g_at_b_[i] = events_[i].armed ? switching_function(events_[i], b, xb) : 0.0;
+          g_at_b_[i] = events_[i].armed ? switching_function(events_[i], at_b) : 0.0;
         // Find, handle and consume the crossings inside [a, b] in time order.
         for (;;) {
           int first = -1;
@@ -691,8 +739,7 @@ class FlightRunner {
             const int sb = sign_of(g_at_b_[i]);
             if (sb == 0 || e.sign == 0 || sb == e.sign) continue;
             if (e.direction != 0 && sb != e.direction) continue;
-            if (e.kind == Switch::max_q &&
-                !may_exceed_recorded_q(point(b, xb), g_at_b_[i], b - a)) {
+            if (e.kind == Switch::max_q && !may_exceed_recorded_q(point(at_b), g_at_b_[i], b - a)) {
               e.sign = sb;  // consumed: not a maximum worth locating
               continue;
             }
@@ -726,7 +773,7 @@ class FlightRunner {
           if (events_[i].armed && sg != 0) events_[i].sign = sg;
         }
         // NOTE: only now is b known to lie before any terminal or restarting event.
-        track_extrema(b, point(b, xb), xb[6]);
+        track_extrema(b, point(at_b), xb[6]);
         a = b;
       }
       emit_outputs_until(
@@ -775,10 +822,14 @@ class FlightRunner {
   template <class Integ, class ToCart>
   double locate(Integ& integ, const StateEvent& e, double a, double b, ToCart&& to_cart) {
     State xi;
-    integ.state_at(a, xi);
-    double ga = switching_function(e, a, to_cart(a, xi));
-    integ.state_at(b, xi);
-    double gb = switching_function(e, b, to_cart(b, xi));
+    auto g_at = [&](double t) {
+      integ.state_at(t, xi);
+      const State x = to_cart(t, xi);
+      Instant at{t, x};
+      return switching_function(e, at);
+    };
+    double ga = g_at(a);
+    double gb = g_at(b);
     if (sign_of(ga) == sign_of(gb)) return b;  // NOTE: crossing seen at a sub-sample; keep b
     int side = 0;
     const double tol = mission_.integrator.event_time_tolerance_s;
@@ -790,8 +841,7 @@ class FlightRunner {
       // tol/2 inside closes the bracket at once, where bisection took log2((b − a)/tol) steps
       // (15 of the 20 that located a Calisto apogee).
       c = std::isnan(c) ? 0.5 * (a + b) : std::clamp(c, a + 0.5 * tol, b - 0.5 * tol);
-      integ.state_at(c, xi);
-      const double gc = switching_function(e, c, to_cart(c, xi));
+      const double gc = g_at(c);
       if (sign_of(gc) == sign_of(gb)) {
         b = c;
         gb = gc;
@@ -1085,6 +1135,7 @@ class FlightRunner {
   std::vector<double> g_at_b_;  ///< switching functions at the current sub-sample
   std::vector<TimeEvent> time_events_;
   PointData cache_;
+  long cache_generation_ = 0;  ///< changes whenever cache_ is refilled or dropped
   StepEndForces step_end_forces_;
   State current_after_action_{};
   FlightResult result_;

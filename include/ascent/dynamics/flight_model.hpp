@@ -162,6 +162,12 @@ class FlightModel {
   /// the axes of f, r and v: PCPF on the rail, any planet-centred axes with z along the spin axis
   /// off it.
   Vec3 relative_acceleration(const ForceSample& f, const Vec3& r, const Vec3& v, double m) const;
+  /// The relative acceleration off the rail from the inertial one a (m/s², the right-hand side's
+  /// d²r/dt² in ICP) at position r (m) and Earth-relative velocity v (m/s), all in one set of
+  /// planet-centred axes with z along the spin axis: a − 2 ω × v − ω × (ω × r).
+  Vec3 relative_from_inertial_acceleration(const Vec3& a, const Vec3& r, const Vec3& v) const {
+    return a - 2.0 * omega_.cross(v) - omega_.cross(omega_.cross(r));
+  }
 
  private:
   MissionSettings mission_;
