@@ -60,6 +60,8 @@ struct StepEndForces {
 };
 
 struct CartesianSystem {
+  /// x = (r, v, m): ṙ = v and ṁ independent of x, which cartesian_jacobian's W keeps exactly.
+  static constexpr int second_order_dimension = 3;
   const FlightModel* model = nullptr;
   long* evaluations = nullptr;
   StepEndForces* step_end_forces = nullptr;

@@ -193,6 +193,34 @@ TEST(FlightModelRhs, JacobianEstimateMatchesDifferencesOfTheRightHandSide) {
   }
 }
 
+// The flight's stiff stepper solves with W through SecondOrderSolve (CartesianSystem's
+// second_order_dimension), which assumes exactly this structure: the position rows [0 I 0] and a
+// zero mass row, whatever the mode (on the rail, burning, under a parachute).
+TEST(FlightModelRhs, JacobianHasTheSecondOrderStructure) {
+  FlightModel model(test_missions::calisto());
+  model.mode.power_on = true;
+  model.units[0].burning = true;
+  model.units[0].ignition_time_s = 0.0;
+  const Vec3 r0 = model.rail_origin_pcpf();
+  for (int phase = 0; phase < 3; ++phase) {
+    model.mode.lifted_off = phase > 0;
+    model.mode.on_rail = phase == 0;
+    model.mode.parachute_cd_area_m2 = phase == 2 ? 10.0 : 0.0;
+    const double t = 1.0 + phase;
+    const State x = model.from_relative(
+        t, {r0 + 300.0 * model.rail_direction_pcpf(), 120.0 * model.rail_direction_pcpf()}, 18.0);
+    Eigen::Matrix<double, 7, 7> J;
+    model.cartesian_jacobian(x, t, J);
+    for (int j = 0; j < 7; ++j) {
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(J(i, j), j == i + 3 ? 1.0 : 0.0) << phase;
+      EXPECT_EQ(J(6, j), 0.0) << phase;
+    }
+    if (phase > 0) {
+      EXPECT_NE(J(3, 6), 0.0);  // the forces' ∂a/∂m is there
+    }
+  }
+}
+
 TEST(FlightModelRhs, TheForcesItHandsOutAreThoseOfItsEvaluationBitForBit) {
   // The flight's switching functions take a step end's forces from the right-hand side's last
   // evaluation there instead of evaluating them again: they must be what forces() gives at the

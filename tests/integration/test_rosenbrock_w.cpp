@@ -159,3 +159,30 @@ TEST(SmallLU, SolvesLikeEigenWithPivoting) {
   EXPECT_LT((x - expected).norm(), 1e-14);
   EXPECT_LT((a * x - b).norm(), 1e-14);
 }
+
+// The second-order solve against Eigen's LU of the whole I − g W, for a W of the structure it
+// assumes (a trajectory's position, velocity and mass: n = 3, N = 7) with dense blocks A, B, C,
+// at stage factors g from a millisecond step to 13 s (Calisto's 30 s steps under its main
+// parachute, γ = 0.436) and beyond. NOTE: the bound is an ulp times the condition number of
+// I − g W (1.0 to 6.4e3 here), with room; measured at most 2.1e-16 in k and 1.9e-16 in the
+// residual.
+TEST(SecondOrderSolve, SolvesLikeTheFullFactorization) {
+  Eigen::Matrix<double, 7, 7> w = Eigen::Matrix<double, 7, 7>::Zero();
+  w.block<3, 3>(0, 3).setIdentity();
+  w.block<3, 3>(3, 0) << -1.2e-6, 3e-7, 1e-4,  //
+      2e-7, -1.1e-6, -4e-5,                    //
+      1e-4, -3e-5, 2.5e-6;
+  w.block<3, 3>(3, 3) << -2.1, 0.4, -0.3,  //
+      0.4, -1.7, 0.2,                      //
+      -0.3, 0.2, -3.9;
+  w.block<3, 1>(3, 6) << 0.05, -0.02, 0.6;
+  const Eigen::Matrix<double, 7, 1> r(1.0, -2.0, 0.5, 3.0, -0.25, 4.0, 0.125);
+  for (const double g : {1e-3, 0.1, 1.0, 13.0, 100.0}) {
+    const Eigen::Matrix<double, 7, 7> m = Eigen::Matrix<double, 7, 7>::Identity() - g * w;
+    const Eigen::Matrix<double, 7, 1> expected = m.partialPivLu().solve(r);
+    const Eigen::Matrix<double, 7, 1> k = SecondOrderSolve<7, 3>(w, g).solve(r);
+    EXPECT_LT((k - expected).norm(), 1e-12 * expected.norm()) << g;
+    EXPECT_LT((m * k - r).norm(), 1e-12 * r.norm()) << g;
+    EXPECT_EQ(k(6), r(6)) << g;  // the mass row is the identity's
+  }
+}
