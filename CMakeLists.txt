@@ -52,7 +52,20 @@ target_compile_definitions(ascent PUBLIC ASCENT_VERSION="${PROJECT_VERSION}"
 add_executable(ascent_cli apps/ascent/main.cpp)
 set_target_properties(ascent_cli PROPERTIES OUTPUT_NAME ascent)
 target_link_libraries(ascent_cli PRIVATE ascent CLI11::CLI11 ascent_warnings)
-target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
+# NOTE: linked whole as a static position-independent executable where the toolchain can: no
+# dynamic loader, libc and libm bound at link time. `ascent run examples/calisto.toml`, medians of
+# 40 runs alternating with the dynamic build: 19.8 → 17.6 ms in a slow phase of the machine, 18.4 →
+# 16.7 in a faster one; `ascent --help` 4.8 → 3.8 ms. A plain -static ran as fast but started
+# 1.3 ms slower where an exception is thrown (CLI11's --help, every error): its unwinder sorts all
+# the frame entries at the first throw, where a static PIE's finds them through the program
+# headers, as a dynamic executable's does.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -static-pie ASCENT_HAS_STATIC_PIE)
+if(ASCENT_HAS_STATIC_PIE)
+  target_link_options(ascent_cli PRIVATE -static-pie)
+else()
+  target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 if(ASCENT_BUILD_TESTS)
   enable_testing()
