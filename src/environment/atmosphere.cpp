@@ -65,13 +65,23 @@ constexpr std::array<double, kLayers> kLayerGradient = [] {
   return c;
 }();
 
+// NOTE: GCC evaluates exp and log in constant expressions (with MPFR, correctly rounded), so the
+// lower atmosphere's tables are built at compile time there and lie in the program's read-only
+// data: they had been built at first use, 0.6 ms of every `ascent run`. Other compilers build them
+// at first use, from the same functions.
+#if defined(__GNUC__) && !defined(__clang__)
+#define ASCENT_TABLE_AT_COMPILE_TIME constexpr
+#else
+#define ASCENT_TABLE_AT_COMPILE_TIME const
+#endif
+
 // Pressure in layer b at geopotential height h (m'), given the layer base pressure (Pa): the
 // defining formula of eqs. 33a/33b (it builds the base pressures and the run-time polynomials).
 // NOTE: in long double (64-bit significand on x86-64), so that the tables it builds carry the
 // formula to the last bit of a double: in double, the logarithm's rounding times the exponent
 // (up to 34.2) left 4e-15 relative; in long double 4e-18. The power as exp(k ln x): five times
 // faster than powl, which made building the tables take 1.2 ms.
-long double layer_pressure(int b, long double base_p, long double h) {
+constexpr long double layer_pressure(int b, long double base_p, long double h) {
   const long double lapse = kLayerLapse[b];
   const long double tb = kLayerBaseT[b];
   const long double hydrostatic = static_cast<long double>(kG0) * static_cast<long double>(kM0) /
@@ -187,18 +197,15 @@ void diffusion_integrands(double z, bool above_100km, const std::array<double, k
 
 namespace {
 
-// Pressure at the base of each layer below 86 km (eqs. 33a/33b chained), computed once.
-const std::array<long double, kLayers>& base_pressures() {
-  static const std::array<long double, kLayers> p = [] {
-    std::array<long double, kLayers> b{};
-    b[0] = kP0;
-    for (int i = 1; i < kLayers; ++i) b[i] = layer_pressure(i - 1, b[i - 1], kLayerBaseH[i]);
-    return b;
-  }();
-  return p;
+// Pressure at the base of each layer below 86 km (eqs. 33a/33b chained).
+constexpr std::array<long double, kLayers> chained_base_pressures() {
+  std::array<long double, kLayers> b{};
+  b[0] = kP0;
+  for (int i = 1; i < kLayers; ++i) b[i] = layer_pressure(i - 1, b[i - 1], kLayerBaseH[i]);
+  return b;
 }
 
-int layer_of(double h) {
+constexpr int layer_of(double h) {
   // NOTE: the number of layer bases above the first at or below h, counted without branches (the
   // same layer as a search down from the top); below 0 m', layer 0 continued.
   int b = 0;
@@ -229,16 +236,17 @@ struct LowerPressurePolynomials {
     double start_h;    // m'
     double c[kTerms];  // Pa / m'^n
   };
-  std::array<Interval, kIntervals> intervals;
+  std::array<Interval, kIntervals> intervals{};
 
-  LowerPressurePolynomials() {
+  constexpr LowerPressurePolynomials() {
+    const std::array<long double, kLayers> base_pressures = chained_base_pressures();
     for (int i = 0; i < kIntervals; ++i) {
       Interval& iv = intervals[static_cast<std::size_t>(i)];
       iv.start_h = kStart + i * kStep;
       const int b = layer_of(iv.start_h);
       const double lapse = kLayerLapse[b];
       const double t_start = kLayerBaseT[b] + lapse * (iv.start_h - kLayerBaseH[b]);
-      const long double p_start = layer_pressure(b, base_pressures()[b], iv.start_h);
+      const long double p_start = layer_pressure(b, base_pressures[b], iv.start_h);
       double c = static_cast<double>(p_start);
       for (int n = 0; n < kTerms; ++n) {
         iv.c[n] = c;
@@ -262,9 +270,9 @@ struct LowerPressurePolynomials {
 };
 
 const LowerPressurePolynomials& lower_pressure() {
-  // NOTE: 115 KB built once, on first use (1799 evaluations of the formula in long double), thread-
-  // safely.
-  static const LowerPressurePolynomials table;
+  // NOTE: 115 KB, 1799 evaluations of the formula in long double (see ASCENT_TABLE_AT_COMPILE_TIME;
+  // built at first use, thread-safely, where not at compile time).
+  static ASCENT_TABLE_AT_COMPILE_TIME LowerPressurePolynomials table{};
   return table;
 }
 
