@@ -1,6 +1,7 @@
 // Integrator (include/ascent/integration/integrator.hpp): a restart at a kink from the point the
-// last step ended at costs no evaluation and carries the step on, and a change of tolerances takes
-// effect from the next step. On y' = y in every component, exact y = e^t.
+// last step ended at costs no evaluation and carries the step on, for the same stepper or the
+// other; a fresh start evaluates its f once; a change of tolerances takes effect from the next
+// step. On y' = y in every component, exact y = e^t.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,6 +55,27 @@ TEST(Integrator, ARestartAtAKinkFromTheEndPointCostsNoEvaluation) {
     integ.initialize(Growth7{&n}, jumped, 2.0, true, kind);
     EXPECT_GT(n, before_jump);
   }
+}
+
+// A change of stepper at the end point (the switch to ROS34PW2 under a parachute) takes the last
+// step's f there, as a kink does; and a start after a jump evaluates f(t0, x0) once, for the
+// starting step and the first stage both (it had been evaluated twice).
+TEST(Integrator, AChangeOfStepperAndAFreshStartEvaluateTheStartOnce) {
+  long n = 0;
+  Integrator<Growth7> integ(settings(1e-9));
+  State y0;
+  y0.fill(1.0);
+  integ.initialize(Growth7{&n}, y0, 0.0, false, StepperKind::dopri5);
+  EXPECT_EQ(n, 2) << "the starting step's two evaluations, the first of them f(t0, x0)";
+  fly_to(integ, 1.0);
+  const long before_trial = n;
+  integ.stiff_step_accepted(0.1);  // accepted or not: what it costs is the question here
+  EXPECT_EQ(n - before_trial, 3 + 7) << "the trial's three stages and its W by differences";
+  const long before = n;
+  integ.initialize(Growth7{&n}, integ.current_state(), 1.0, true, StepperKind::ros34pw2);
+  EXPECT_EQ(n, before) << "DOPRI5's last stage is f where ROS34PW2 starts";
+  fly_to(integ, 2.0);
+  EXPECT_NEAR(integ.current_state()[0], std::exp(2.0), 1e-6 * std::exp(2.0));
 }
 
 TEST(Integrator, LooserTolerancesTakeEffectFromTheNextStep) {

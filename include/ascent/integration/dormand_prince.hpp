@@ -38,10 +38,10 @@ class DormandPrince5 : public StepEnds<N> {
 
   explicit DormandPrince5(const Settings& s) : Base(s) {}
 
-  /// Starts at (t, x) with a first step dt; evaluates f(t, x).
+  /// Starts at (t, x) with a first step dt; evaluates f(t, x) unless given as `f`.
   template <class System>
-  void initialize(System& system, const Vector& x, double t, double dt) {
-    this->start(system, x, t, dt);
+  void initialize(System& system, const Vector& x, double t, double dt, const Vector* f = nullptr) {
+    this->start(system, x, t, dt, f);
   }
 
   /// One accepted step, of at most t_limit − current_time() (> 0). Returns the rejected tries.

@@ -52,10 +52,13 @@ class Integrator {
   /// kind: the stepper for this segment.
   void initialize(System system, const State& x, double t, bool keep_step, StepperKind kind) {
     // NOTE: at a kink the derivative is continuous: where the restart is from the very point the
-    // last step ended at (a thrust-curve node it landed on), that step's last stage is f there.
-    const bool at_end_point = keep_step && kind == kind_ && started_ && t == t_ && x == x_;
+    // last step ended at (a thrust-curve node it landed on), that step's last stage is f there,
+    // for the same stepper or the other one (a change of stepper is a kink too).
+    const bool at_end_point = keep_step && started_ && t == t_ && x == x_;
+    const State* f_end = at_end_point ? end_derivative() : nullptr;
     started_ = true;
-    if (at_end_point && (kind_ == StepperKind::dopri5 || kind_ == StepperKind::ros34pw2)) {
+    if (at_end_point && kind == kind_ &&
+        (kind_ == StepperKind::dopri5 || kind_ == StepperKind::ros34pw2)) {
       system_ = system;
       t_prev_ = t;
       x_prev_ = x;
@@ -70,11 +73,19 @@ class Integrator {
     x_prev_ = x_ = x;
     // NOTE: after a jump, a large carried-over step would send the trial stages to absurd states
     // (far outside the flight) before the controller rejects it.
-    if (!(keep_step && dt_ > 0.0))
-      dt_ = settings_.initial_step_s > 0.0 ? settings_.initial_step_s : starting_step(x, t);
+    State f0;
+    if (!(keep_step && dt_ > 0.0)) {
+      if (settings_.initial_step_s > 0.0) {
+        dt_ = settings_.initial_step_s;
+      } else {
+        // NOTE: its f(t, x) is the start's too, which is then not evaluated again.
+        dt_ = starting_step(x, t, f_end, f0);
+        f_end = &f0;
+      }
+    }
     dt_ = std::min(dt_, settings_.max_step_s);
-    if (kind_ == StepperKind::dopri5) dopri5_.initialize(system_, x, t, dt_);
-    if (kind_ == StepperKind::ros34pw2) rosenbrock_.initialize(system_, x, t, dt_);
+    if (kind_ == StepperKind::dopri5) dopri5_.initialize(system_, x, t, dt_, f_end);
+    if (kind_ == StepperKind::ros34pw2) rosenbrock_.initialize(system_, x, t, dt_, f_end);
   }
 
   /// Changes the error tolerances of the adaptive steppers from the next step on.
@@ -169,17 +180,21 @@ class Integrator {
   /// (the LSODA idea: switch to the stiff method where it steps further).
   bool stiff_step_accepted(double factor) {
     const double h = factor * std::max(dt_, t_ - t_prev_);
-    return rosenbrock_.trial(system_, x_, t_, h) <= 1.0;
+    return rosenbrock_.trial(system_, x_, t_, h, end_derivative()) <= 1.0;
   }
 
   /// A first step from (t, x) whose local error is about a hundredth of the tolerance: Hairer,
   /// Nørsett & Wanner, Solving ODEs I (2nd ed., 1993), §II.4, "Starting step size". Costs two
-  /// evaluations. NOTE: after a jump in the forces (a parachute opening: 14 g) it gives 10 ms
-  /// where a fixed first step would either waste steps growing from 1 ms or overshoot.
-  double starting_step(const State& x0, double t0) {
+  /// evaluations, one where f(t0, x0) is given as `f_known`; `f0` receives it. NOTE: after a jump
+  /// in the forces (a parachute opening: 14 g) it gives 10 ms where a fixed first step would
+  /// either waste steps growing from 1 ms or overshoot.
+  double starting_step(const State& x0, double t0, const State* f_known, State& f0) {
     const int order = kind_ == StepperKind::ros34pw2 ? 3 : (kind_ == StepperKind::rkf78 ? 7 : 5);
-    State f0, x1, f1;
-    system_(x0, f0, t0);
+    State x1, f1;
+    if (f_known)
+      f0 = *f_known;
+    else
+      evaluate_at_step_end(system_, x0, f0, t0);
     double d0 = 0.0, d1 = 0.0;
     for (std::size_t i = 0; i < x0.size(); ++i) {
       const double sc =
@@ -207,6 +222,13 @@ class Integrator {
 
   double previous_time() const { return t_prev_; }
   double current_time() const { return t_; }
+  /// f at the current end point where the stepper holds it (DOPRI5's last stage, ROS34PW2's end
+  /// evaluation), else nullptr.
+  const State* end_derivative() const {
+    if (kind_ == StepperKind::dopri5) return &dopri5_.current_derivative();
+    if (kind_ == StepperKind::ros34pw2) return &rosenbrock_.current_derivative();
+    return nullptr;
+  }
   const State& current_state() const { return x_; }
   long steps() const { return steps_; }
   long rejected_steps() const { return rejected_; }

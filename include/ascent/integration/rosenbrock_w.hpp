@@ -139,10 +139,10 @@ class RosenbrockW34 : public StepEnds<N> {
   explicit RosenbrockW34(const Settings& s)
       : Base(s), jacobian_refresh_steps_(s.jacobian_refresh_steps) {}
 
-  /// Starts at (t, x) with a first step dt; evaluates f(t, x).
+  /// Starts at (t, x) with a first step dt; evaluates f(t, x) unless given as `f`.
   template <class System>
-  void initialize(System& system, const Vector& x, double t, double dt) {
-    this->start(system, x, t, dt);
+  void initialize(System& system, const Vector& x, double t, double dt, const Vector* f = nullptr) {
+    this->start(system, x, t, dt, f);
     steps_since_jacobian_ = -1;  // NOTE: -1 = W must be formed before the next step
   }
 
@@ -183,12 +183,12 @@ class RosenbrockW34 : public StepEnds<N> {
     }
   }
 
-  /// The error norm (≤ 1: accepted) of one step of h from (t, x), W formed at (t, x). The
-  /// stepper is left initialized at (t, x) with first step h. For stiffness tests: is a step of
-  /// h possible here?
+  /// The error norm (≤ 1: accepted) of one step of h from (t, x), W formed at (t, x); f(t, x) is
+  /// evaluated unless given as `f`. The stepper is left initialized at (t, x) with first step h.
+  /// For stiffness tests: is a step of h possible here?
   template <class System>
-  double trial(System& system, const Vector& x, double t, double h) {
-    initialize(system, x, t, h);
+  double trial(System& system, const Vector& x, double t, double h, const Vector* f = nullptr) {
+    initialize(system, x, t, h, f);
     form_jacobian(system);
     Vector x_new, err;
     attempt(system, h, x_new, err);

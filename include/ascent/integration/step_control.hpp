@@ -22,6 +22,16 @@ struct StepControlSettings {
   double max_step = std::numeric_limits<double>::infinity();
 };
 
+/// f(t, x) at the state a step would end at: through the system's step_end(x, dxdt, t) where it
+/// has one (which may keep what it computes there for the step's end point), else its operator().
+template <class System, class Vector>
+void evaluate_at_step_end(System& system, const Vector& x, Vector& dxdt, double t) {
+  if constexpr (requires { system.step_end(x, dxdt, t); })
+    system.step_end(x, dxdt, t);
+  else
+    system(x, dxdt, t);
+}
+
 /// The ends of the last step, (t₀, x₀, f₀) and (t₁, x₁, f₁) with f = ẋ, and the next step's length,
 /// of a one-step method with a derivative at both ends (DOPRI5's first and FSAL stages,
 /// ROS34PW2's Hermite data).
@@ -46,17 +56,23 @@ class StepEnds {
   double current_time() const { return t1_; }
   double previous_time() const { return t0_; }
   const Vector& current_state() const { return x1_; }
+  /// f at the current end point (t₁, x₁).
+  const Vector& current_derivative() const { return f1_; }
   double current_time_step() const { return dt_; }
 
  protected:
   explicit StepEnds(const StepControlSettings& s) : control_(s) {}
 
-  /// Both ends at (t, x), f(t, x) evaluated, a first step dt.
+  /// Both ends at (t, x), a first step dt, and f(t, x): `f` where the caller has it, else evaluated
+  /// (as at a step's end: see evaluate_at_step_end).
   template <class System>
-  void start(System& system, const Vector& x, double t, double dt) {
+  void start(System& system, const Vector& x, double t, double dt, const Vector* f = nullptr) {
     t0_ = t1_ = t;
     x0_ = x1_ = x;
-    system(x1_, f1_, t1_);
+    if (f)
+      f1_ = *f;
+    else
+      evaluate_at_step_end(system, x1_, f1_, t1_);
     f0_ = f1_;
     dt_ = std::min(dt, control_.max_step);
   }
@@ -78,16 +94,6 @@ inline double worse_error_ratio(double worst, double err, double scale) {
   const double r = std::abs(err) / scale;
   if (r <= worst) return worst;
   return std::isnan(r) ? std::numeric_limits<double>::infinity() : r;
-}
-
-/// f(t, x) at the state a step would end at: through the system's step_end(x, dxdt, t) where it
-/// has one (which may keep what it computes there for the step's end point), else its operator().
-template <class System, class Vector>
-void evaluate_at_step_end(System& system, const Vector& x, Vector& dxdt, double t) {
-  if constexpr (requires { system.step_end(x, dxdt, t); })
-    system.step_end(x, dxdt, t);
-  else
-    system(x, dxdt, t);
 }
 
 /// Throws DomainError when a step keeps failing: more than `max_rejected` tries, or a step no
