@@ -26,6 +26,13 @@ IntegratorSettings settings(double tolerance) {
   return s;
 }
 
+/// Starts `integ` afresh at y = 1, t = 0 with `kind`, counting evaluations in n.
+void start_at_one(Integrator<Growth7>& integ, long& n, StepperKind kind) {
+  State y0;
+  y0.fill(1.0);
+  integ.initialize(Growth7{&n}, y0, 0.0, false, kind);
+}
+
 double fly_to(Integrator<Growth7>& integ, double t_end) {
   while (integ.current_time() < t_end) integ.step(t_end);
   return integ.current_state()[0];
@@ -37,9 +44,7 @@ TEST(Integrator, ARestartAtAKinkFromTheEndPointCostsNoEvaluation) {
   for (const StepperKind kind : {StepperKind::dopri5, StepperKind::ros34pw2}) {
     long n = 0;
     Integrator<Growth7> integ(settings(1e-9));
-    State y0;
-    y0.fill(1.0);
-    integ.initialize(Growth7{&n}, y0, 0.0, false, kind);
+    start_at_one(integ, n, kind);
     const double at_one = fly_to(integ, 1.0);
     EXPECT_EQ(integ.current_time(), 1.0);  // landed on the kink
     const long before = n;
@@ -63,9 +68,7 @@ TEST(Integrator, ARestartAtAKinkFromTheEndPointCostsNoEvaluation) {
 TEST(Integrator, AChangeOfStepperAndAFreshStartEvaluateTheStartOnce) {
   long n = 0;
   Integrator<Growth7> integ(settings(1e-9));
-  State y0;
-  y0.fill(1.0);
-  integ.initialize(Growth7{&n}, y0, 0.0, false, StepperKind::dopri5);
+  start_at_one(integ, n, StepperKind::dopri5);
   EXPECT_EQ(n, 2) << "the starting step's two evaluations, the first of them f(t0, x0)";
   fly_to(integ, 1.0);
   const long before_trial = n;
@@ -81,9 +84,7 @@ TEST(Integrator, AChangeOfStepperAndAFreshStartEvaluateTheStartOnce) {
 TEST(Integrator, LooserTolerancesTakeEffectFromTheNextStep) {
   long n = 0;
   Integrator<Growth7> integ(settings(1e-10));
-  State y0;
-  y0.fill(1.0);
-  integ.initialize(Growth7{&n}, y0, 0.0, false, StepperKind::dopri5);
+  start_at_one(integ, n, StepperKind::dopri5);
   fly_to(integ, 1.0);
   const long tight_steps = integ.steps();
   integ.set_tolerances(1e-4, 1e-4);
