@@ -728,21 +728,27 @@ class FlightRunner {
         const State xb = to_cart(b, xi);
         Instant at_b{b, xb};
         // NOTE: each switching function is evaluated once per sub-sample, for detection and for
-        // the sign kept for the next one.
-        for (std::size_t i = 0; i < events_.size(); ++i)
-          g_at_b_[i] = events_[i].armed ? switching_function(events_[i], at_b) : 0.0;
+        // the sign kept for the next one. The sign of one that did not cross is kept at once, so
+        // that the search below runs only where something crossed.
+        bool crossed = false;
+        for (std::size_t i = 0; i < events_.size(); ++i) {
+          StateEvent& e = events_[i];
+          g_at_b_[i] = e.armed ? switching_function(e, at_b) : 0.0;
+          if (!e.armed) continue;
+          if (crosses(e, g_at_b_[i]))
+            crossed = true;
+          else if (const int sb = sign_of(g_at_b_[i]); sb != 0)
+            e.sign = sb;
+        }
         // Find, handle and consume the crossings inside [a, b] in time order.
-        for (;;) {
+        while (crossed) {
           int first = -1;
           double t_first = b;
           for (std::size_t i = 0; i < events_.size(); ++i) {
             StateEvent& e = events_[i];
-            if (!e.armed) continue;
-            const int sb = sign_of(g_at_b_[i]);
-            if (sb == 0 || e.sign == 0 || sb == e.sign) continue;
-            if (e.direction != 0 && sb != e.direction) continue;
+            if (!e.armed || !crosses(e, g_at_b_[i])) continue;
             if (e.kind == Switch::max_q && !may_exceed_recorded_q(point(at_b), g_at_b_[i], b - a)) {
-              e.sign = sb;  // consumed: not a maximum worth locating
+              e.sign = sign_of(g_at_b_[i]);  // consumed: not a maximum worth locating
               continue;
             }
             const double te = locate(integ, e, a, b, to_cart);
@@ -770,10 +776,11 @@ class FlightRunner {
             return;
           }
         }
-        for (std::size_t i = 0; i < events_.size(); ++i) {
-          const int sg = sign_of(g_at_b_[i]);
-          if (events_[i].armed && sg != 0) events_[i].sign = sg;
-        }
+        if (crossed)
+          for (std::size_t i = 0; i < events_.size(); ++i) {
+            const int sg = sign_of(g_at_b_[i]);
+            if (events_[i].armed && sg != 0) events_[i].sign = sg;
+          }
         // NOTE: only now is b known to lie before any terminal or restarting event.
         track_extrema(b, point(at_b), xb[6]);
         a = b;
@@ -806,6 +813,13 @@ class FlightRunner {
   // explicit method's step near 3.3/λ whatever the tolerance (0.6 s under Calisto's main
   // parachute), not an L-stable one's. The opening transient, smooth but fast, is better followed
   // by the 5th-order explicit method: the 3rd-order ROS34PW2 would need many small steps there.
+  /// Whether e's switching function, g at the sub-sample just taken, has crossed zero since the
+  /// last one in e's direction.
+  static bool crosses(const StateEvent& e, double g) {
+    const int s = sign_of(g);
+    return s != 0 && e.sign != 0 && s != e.sign && (e.direction == 0 || s == e.direction);
+  }
+
   template <class Integ>
   bool switch_to_stiff_stepper(Integ& integ, double t, const State& x) {
     if (settled_under_parachute_ || model_.mode.parachute_cd_area_m2 <= 0.0 ||
