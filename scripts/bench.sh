@@ -14,9 +14,12 @@ build-bench/bench/ascent_bench --benchmark_min_time=0.5
 echo "== the flights against their evaluation-bound limit: repetitions in random order, medians"
 # NOTE: the machine's speed moves by 25% within seconds; a right-hand side timed in one moment
 # and a flight in another give a ratio that says more about the moments than the code. Random
-# interleaving puts both benchmarks' repetitions in the same moments.
+# interleaving puts both benchmarks' repetitions in the same moments; many short ones (30 of
+# 0.05 s) follow the moments more finely than a few long ones: three runs of 8 × 0.2 s gave
+# Calisto 1.71–1.80 and the launcher 1.62–2.04, three of 30 × 0.05 s, minutes later, 1.68–1.71
+# and 1.65–1.70.
 build-bench/bench/ascent_bench --benchmark_filter='rhs_cartesian|calisto_flight$|example_flight/(two|orbital)' \
-  --benchmark_min_time=0.2 --benchmark_repetitions=8 --benchmark_enable_random_interleaving=true \
+  --benchmark_min_time=0.05 --benchmark_repetitions=30 --benchmark_enable_random_interleaving=true \
   --benchmark_report_aggregates_only=true | grep -E '_median|_cv'
 echo "== accuracy for cost (docs/performance.md)"
 build-bench/bench/ascent_study_accuracy
