@@ -86,8 +86,8 @@ void expect_same_ascent_and_landing_near(const FlightResult& a, const FlightResu
 // Under a parachute the flight switches to ROS34PW2 once the descent has settled (the settled
 // descent is stiff: DOPRI5's step is held near 3.3 V_t/(2g) by stability). Against an all-DOPRI5
 // flight at 1e-11, the default flight lands within 10 cm, 10 cm / 5.2 m/s in time (3.8 cm and
-// 1.2 ms measured; see expect_same_ascent_and_landing_near). Far fewer evaluations (574 against
-// 2042), and the ascent is the same flight bit for bit.
+// 1.2 ms measured; see expect_same_ascent_and_landing_near). Far fewer evaluations (563 against
+// 2036), and the ascent is the same flight bit for bit.
 TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings explicit_only = m;
@@ -109,7 +109,7 @@ TEST(CalistoFlight, StiffDescentStepperAgreesWithTheExplicitOne) {
 // The parachute tolerances (default 1e-3) take over at the first opening, after apogee here: the
 // ascent is the same flight bit for bit as with 1e-7 throughout, the impact point stays within
 // 10 cm of the 1e-11 reference (3.8 cm measured against 0.6 mm; docs/performance.md) and the
-// flight needs fewer evaluations (574 against 1035 measured).
+// flight needs fewer evaluations (563 against 1024 measured).
 TEST(CalistoFlight, ParachuteTolerancesGovernOnlyTheDescent) {
   const MissionSettings m = test_missions::calisto();
   MissionSettings tight = m;

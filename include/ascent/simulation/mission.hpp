@@ -66,7 +66,7 @@ struct IntegratorSettings {
   /// grows with the tolerance under the parachutes (Calisto: 1.1 mm at 1e-5, 6.5 mm at 1e-4,
   /// 3.8 cm at 1e-3, 16 cm at 3e-3; the VSB-30 0.52–0.64 m, most of it its ascent's error): 1e-3
   /// is the loosest tested that keeps a margin of ten on the criterion, and needs 45% fewer
-  /// evaluations of Calisto's whole flight than 1e-7 (1035 → 574; docs/performance.md).
+  /// evaluations of Calisto's whole flight than 1e-7 (1024 → 563; docs/performance.md).
   double parachute_relative_tolerance = 1e-3;
   double parachute_absolute_tolerance = 1e-3;  ///< on metres, m/s and kg alike
   /// The first step after a start or a jump in the forces; 0: chosen from the state and its
@@ -74,8 +74,8 @@ struct IntegratorSettings {
   double initial_step_s = 0.0;
   /// NOTE: events are still sampled every event_max_check_s within a long step, and every
   /// discontinuity in time is landed on, so this only caps what the error control allows: at 30 s
-  /// (against 10 s) Calisto needs 574 evaluations instead of 654, the VSB-30 1318 instead of 1536
-  /// and the launcher 702 instead of 798, and the results move by 0.7 mm (Calisto's impact point),
+  /// (against 10 s) Calisto needs 563 evaluations instead of 643, the VSB-30 1305 instead of 1523
+  /// and the launcher 692 instead of 788, and the results move by 0.7 mm (Calisto's impact point),
   /// 2.8 mm (the VSB-30's apogee) and 1.0 mm (the launcher's).
   double max_step_s = 30.0;
   double fixed_step_s = 0.01;  ///< rk4 only
