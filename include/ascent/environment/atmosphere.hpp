@@ -143,8 +143,9 @@ struct ExponentialAtmosphere {
 class Us1976Atmosphere {
  public:
   /// The upper-atmosphere tables (86–1000 km) are built on the first query above 86 km in the
-  /// process (≈ 15 ms, thread-safe) and shared, so flights that stay below never pay for them;
-  /// the lower model's polynomials (115 KB) likewise on the first query below (≈ 0.6 ms).
+  /// process (8–12 ms, thread-safe) and shared, so flights that stay below never pay for them;
+  /// the lower model's polynomials (115 KB) are built at compile time under GCC (elsewhere on the
+  /// first query below, ≈ 0.6 ms).
   Us1976Atmosphere() = default;
   AtmosphereState at(double geometric_height_m) const;
 
