@@ -191,6 +191,11 @@ Vec3 FlightModel::free_relative_acceleration(double t, const Vec3& r, const Vec3
                                              ForceSample* out) const {
   const ForceSample f = forces(t, r, v);
   if (out) *out = f;
+  return free_relative_acceleration(f, r, v, m);
+}
+
+Vec3 FlightModel::free_relative_acceleration(const ForceSample& f, const Vec3& r, const Vec3& v,
+                                             double m) const {
   return relative_from_inertial_acceleration(f.force_pcpf_N / m + gravitation_.acceleration(r), r,
                                              v);
 }
@@ -212,8 +217,7 @@ Vec3 constrain_to_rail(const Vec3& a_rel, const Vec3& v_rel, const Vec3& u, bool
 
 Vec3 FlightModel::relative_acceleration(const ForceSample& f, const Vec3& r, const Vec3& v,
                                         double m) const {
-  const Vec3 a =
-      relative_from_inertial_acceleration(f.force_pcpf_N / m + gravitation_.acceleration(r), r, v);
+  const Vec3 a = free_relative_acceleration(f, r, v, m);
   return mode.on_rail ? constrain_to_rail(a, v, rail_direction_pcpf_, mode.lifted_off) : a;
 }
 

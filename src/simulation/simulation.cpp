@@ -139,6 +139,13 @@ struct TimeEvent {
 
 int sign_of(double g) { return g > 0.0 ? 1 : (g < 0.0 ? -1 : 0); }
 
+/// Whether e's switching function, g at the sub-sample just taken, has crossed zero since the last
+/// one in e's direction.
+bool crosses(const StateEvent& e, double g) {
+  const int s = sign_of(g);
+  return s != 0 && e.sign != 0 && s != e.sign && (e.direction == 0 || s == e.direction);
+}
+
 class FlightRunner {
  public:
   FlightRunner(const MissionSettings& mission, SampleSink* sink)
@@ -462,7 +469,6 @@ class FlightRunner {
   }
 
   // ---- switching functions ----------------------------------------------------------------
-  struct PointData;
   struct Kinematics {
     double height_m;     ///< geodetic, above the ellipsoid
     double height_rate;  ///< m/s
@@ -470,14 +476,14 @@ class FlightRunner {
 
   // One instant (t, x) at which switching functions are evaluated. What they read there is worked
   // out once, by the first that needs it, and shared by the others: the height and height rate,
-  // and the point's data (forces), held by point()'s cache while its generation is current.
+  // and the point's data (forces), which point()'s cache holds while its generation is the one
+  // recorded here.
   // NOTE: in place of a look-up of the cache by (t, x) in every switching function, which compared
   // the state again for each armed event. With the step end's own acceleration in
   // dynamic_pressure_rate: a Calisto flight's instructions 1.021 M → 0.981 M (callgrind).
   struct Instant {
     double t;
     const State& x;
-    const PointData* point = nullptr;
     long point_generation = -1;
     bool has_kinematics = false;
     Kinematics kinematics{};
@@ -599,10 +605,10 @@ class FlightRunner {
 
   const PointData& point(Instant& at) {
     if (at.point_generation != cache_generation_) {
-      at.point = &point(at.t, at.x);
+      point(at.t, at.x);
       at.point_generation = cache_generation_;
     }
-    return *at.point;
+    return cache_;
   }
 
   // q̇ = ½ V² (dρ/dh) ḣ + ρ v_air · (a_rel − (dw/dh) ḣ), by the chain rule.
@@ -733,8 +739,11 @@ class FlightRunner {
         bool crossed = false;
         for (std::size_t i = 0; i < events_.size(); ++i) {
           StateEvent& e = events_[i];
-          g_at_b_[i] = e.armed ? switching_function(e, at_b) : 0.0;
-          if (!e.armed) continue;
+          if (!e.armed) {
+            g_at_b_[i] = 0.0;
+            continue;
+          }
+          g_at_b_[i] = switching_function(e, at_b);
           if (crosses(e, g_at_b_[i]))
             crossed = true;
           else if (const int sb = sign_of(g_at_b_[i]); sb != 0)
@@ -813,13 +822,6 @@ class FlightRunner {
   // explicit method's step near 3.3/λ whatever the tolerance (0.6 s under Calisto's main
   // parachute), not an L-stable one's. The opening transient, smooth but fast, is better followed
   // by the 5th-order explicit method: the 3rd-order ROS34PW2 would need many small steps there.
-  /// Whether e's switching function, g at the sub-sample just taken, has crossed zero since the
-  /// last one in e's direction.
-  static bool crosses(const StateEvent& e, double g) {
-    const int s = sign_of(g);
-    return s != 0 && e.sign != 0 && s != e.sign && (e.direction == 0 || s == e.direction);
-  }
-
   template <class Integ>
   bool switch_to_stiff_stepper(Integ& integ, double t, const State& x) {
     if (settled_under_parachute_ || model_.mode.parachute_cd_area_m2 <= 0.0 ||

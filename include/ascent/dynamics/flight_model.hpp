@@ -156,6 +156,9 @@ class FlightModel {
   /// Relative acceleration from forces + gravitation + Coriolis + centrifugal, unconstrained.
   Vec3 free_relative_acceleration(double t, const Vec3& r, const Vec3& v, double m,
                                   ForceSample* out = nullptr) const;
+  /// The same from forces f already evaluated there.
+  Vec3 free_relative_acceleration(const ForceSample& f, const Vec3& r, const Vec3& v,
+                                  double m) const;
 
  public:
   /// The relative acceleration implied by already evaluated forces (rail constraint applied), in
