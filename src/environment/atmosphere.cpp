@@ -79,8 +79,9 @@ constexpr std::array<double, kLayers> kLayerGradient = [] {
 // defining formula of eqs. 33a/33b (it builds the base pressures and the run-time polynomials).
 // NOTE: in long double (64-bit significand on x86-64), so that the tables it builds carry the
 // formula to the last bit of a double: in double, the logarithm's rounding times the exponent
-// (up to 34.2) left 4e-15 relative; in long double 4e-18. The power as exp(k ln x): five times
-// faster than powl, which made building the tables take 1.2 ms.
+// (up to 34.2) left 4e-15 relative; in long double 4e-18. The power as exp(k ln x): where the
+// tables are built at run time (see ASCENT_TABLE_AT_COMPILE_TIME), five times faster than powl,
+// which took 1.2 ms.
 constexpr long double layer_pressure(int b, long double base_p, long double h) {
   const long double lapse = kLayerLapse[b];
   const long double tb = kLayerBaseT[b];
