@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "../support/ode_problems.hpp"
 #include "ascent/integration/rosenbrock_w.hpp"
@@ -163,11 +164,13 @@ TEST(SmallLU, SolvesLikeEigenWithPivoting) {
 // The second-order solve against Eigen's LU of the whole I − g W, for a W of the structure it
 // assumes (a trajectory's position, velocity and mass: n = 3, N = 7) with dense blocks A, B, C,
 // at stage factors g from a millisecond step to 13 s (Calisto's 30 s steps under its main
-// parachute, γ = 0.436) and beyond. NOTE: the bound is an ulp times the condition number of
-// I − g W (1.0 to 6.4e3 here), with room; measured at most 2.1e-16 in k and 1.9e-16 in the
-// residual.
+// parachute, γ = 0.436) and beyond. NOTE: either solution is backward stable, so each is within
+// a few ulps times the condition number κ of I − g W of the exact one (in the ∞-norm, κ = 1.01 to
+// 8.4e3 here); the bound is ten ulps times κ (measured at most 2.1e-16 in k and 1.9e-16 in the
+// residual).
 TEST(SecondOrderSolve, SolvesLikeTheFullFactorization) {
-  Eigen::Matrix<double, 7, 7> w = Eigen::Matrix<double, 7, 7>::Zero();
+  using Matrix7 = Eigen::Matrix<double, 7, 7>;
+  Matrix7 w = Matrix7::Zero();
   w.block<3, 3>(0, 3).setIdentity();
   w.block<3, 3>(3, 0) << -1.2e-6, 3e-7, 1e-4,  //
       2e-7, -1.1e-6, -4e-5,                    //
@@ -178,11 +181,16 @@ TEST(SecondOrderSolve, SolvesLikeTheFullFactorization) {
   w.block<3, 1>(3, 6) << 0.05, -0.02, 0.6;
   const Eigen::Matrix<double, 7, 1> r(1.0, -2.0, 0.5, 3.0, -0.25, 4.0, 0.125);
   for (const double g : {1e-3, 0.1, 1.0, 13.0, 100.0}) {
-    const Eigen::Matrix<double, 7, 7> m = Eigen::Matrix<double, 7, 7>::Identity() - g * w;
+    const Matrix7 m = Matrix7::Identity() - g * w;
+    const auto infinity_norm = [](const Matrix7& a) {
+      return a.cwiseAbs().rowwise().sum().maxCoeff();
+    };
+    const double kappa = infinity_norm(m) * infinity_norm(m.inverse());
+    const double bound = 10.0 * std::numeric_limits<double>::epsilon() * kappa;
     const Eigen::Matrix<double, 7, 1> expected = m.partialPivLu().solve(r);
     const Eigen::Matrix<double, 7, 1> k = SecondOrderSolve<7, 3>(w, g).solve(r);
-    EXPECT_LT((k - expected).norm(), 1e-12 * expected.norm()) << g;
-    EXPECT_LT((m * k - r).norm(), 1e-12 * r.norm()) << g;
+    EXPECT_LT((k - expected).norm(), bound * expected.norm()) << g;
+    EXPECT_LT((m * k - r).norm(), bound * r.norm()) << g;
     EXPECT_EQ(k(6), r(6)) << g;  // the mass row is the identity's
   }
 }
