@@ -1,13 +1,20 @@
 // The ascent command line: parses arguments and calls the library. Exit status: 0 success,
 // 1 a check failed, 2 bad input (one message naming the file, line and column where there is one)
 // or a flight the models refuse.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
+#include <vector>
 
 #include "ascent/analytic/kepler.hpp"
 #include "ascent/analytic/projectile.hpp"
@@ -73,14 +80,40 @@ class TrajectoryRecorder : public ascent::SampleSink {
   std::vector<ascent::io::TrackPoint> track_;
 };
 
+/// Runs the plotting script on `dir` and waits for it. NOTE: the interpreter is started with an
+/// argument vector (posix_spawn), never through a shell: a folder is named after the mission file,
+/// and a name such as `m$(touch x).toml` must reach the script as text, not run as a command.
 int run_plots(const fs::path& dir) {
   const fs::path script = kSourceDir / "scripts" / "plot_flight.py";
   // NOTE: Debian's python3-matplotlib belongs to /usr/bin/python3, which a user's PATH may hide.
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = python + " \"" + script.string() + "\" \"" + dir.string() + "\"";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    std::cerr << "ascent: error: plotting failed (" << command << ")\n";
+  const bool debian_python = fs::exists("/usr/bin/python3");
+  const std::string python = debian_python ? "/usr/bin/python3" : "python3";
+  const std::string script_arg = script.string(), dir_arg = dir.string();
+  std::vector<char*> argv = {const_cast<char*>(python.c_str()),
+                             const_cast<char*>(script_arg.c_str()),
+                             const_cast<char*>(dir_arg.c_str()), nullptr};
+  pid_t pid = 0;
+  const int spawned = debian_python
+                          ? ::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ)
+                          : ::posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
+  int status = 0;
+  if (spawned != 0) {
+    std::cerr << "ascent: error: plotting failed: cannot start " << python << ": "
+              << std::strerror(spawned) << "\n";
+    return 2;
+  }
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      std::cerr << "ascent: error: plotting failed: " << std::strerror(errno) << "\n";
+      return 2;
+    }
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "ascent: error: plotting failed (" << python << " " << script_arg << " on "
+              << dir_arg << ", "
+              << (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                    : "killed by signal " + std::to_string(WTERMSIG(status)))
+              << ")\n";
     return 2;
   }
   return 0;

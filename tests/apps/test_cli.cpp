@@ -103,6 +103,29 @@ TEST(Cli, RunReplacesEarlierResultsOnlyAfterTheMissionIsRead) {
   EXPECT_EQ(slurp(work / "out" / "trajectory.png"), "a plot\n");  // the plots are not results
 }
 
+// `run --plots` names its folder after the mission file, and the plotting interpreter once took
+// that name through /bin/sh: a mission named `m$(touch PWNED).toml` ran `touch`. The name must
+// reach the script as text (the interpreter is started with an argument vector).
+TEST(Cli, PlotsNeverHandAFolderNameToAShell) {
+  const fs::path work = scratch("injection");
+  fs::create_directories(work / "data");
+  for (const char* f : {"Cesaroni_M1670.eng", "calisto_drag_curve.csv"})
+    fs::copy_file(fs::path(ASCENT_EXAMPLES_DIR) / "data" / f, work / "data" / f);
+  const std::string name = "m$(touch PWNED)`touch PWNED2`";
+  fs::copy_file(fs::path(ASCENT_EXAMPLES_DIR) / "calisto.toml", work / (name + ".toml"));
+  // Single quotes keep the test's own shell from expanding the name.
+  const Outcome r = run_cli("run '" + name + ".toml' --plots", work);
+  EXPECT_FALSE(fs::exists(work / "PWNED"));
+  EXPECT_FALSE(fs::exists(work / "PWNED2"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(work / name / "summary.json"));
+  EXPECT_TRUE(fs::exists(work / name / "height.png")) << r.err;
+  const Outcome p = run_cli("plot '" + name + "'", work);
+  EXPECT_EQ(p.status, 0) << p.err;
+  EXPECT_FALSE(fs::exists(work / "PWNED"));
+  EXPECT_FALSE(fs::exists(work / "PWNED2"));
+}
+
 TEST(Cli, AtmosphereTable) {
   const Outcome r = run_cli("atmosphere --from 0 --to 10000 --step 5000", scratch("atm"));
   ASSERT_EQ(r.status, 0) << r.err;
