@@ -1156,6 +1156,113 @@ PropulsionUnitSettings read_motor(Table& t, std::size_t index) {
   return u;
 }
 
+// ---- triggers (vehicle/trigger.hpp)
+
+/// The keys of a trigger table that say what it waits for; exactly one is given.
+constexpr std::string_view kTriggerKinds[] = {"time_s",
+                                              "event",
+                                              "height_above_ground_m",
+                                              "height_above_ellipsoid_m",
+                                              "mach",
+                                              "dynamic_pressure_Pa",
+                                              "speed_m_s",
+                                              "flight_path_angle_deg"};
+
+/// The trigger table `key` of t (`trigger = { height_above_ground_m = 130, crossing = "up" }`).
+/// Names of units and stages are checked against `vehicle`, whose stages are read by then.
+Trigger read_trigger(Table& parent, std::string_view key, const VehicleSettings& vehicle) {
+  Table t = *parent.table(
+      key, {"time_s", "event", "name", "height_above_ground_m", "height_above_ellipsoid_m", "mach",
+            "dynamic_pressure_Pa", "speed_m_s", "flight_path_angle_deg", "crossing", "delay_s"});
+  std::optional<std::string_view> kind_key;
+  for (const std::string_view k : kTriggerKinds) {
+    if (!t.has(k)) continue;
+    if (kind_key) t.exclusive(*kind_key, k);
+    kind_key = k;
+  }
+  if (!kind_key)
+    t.source().fail(t.location(), "missing what sets off " + in_quotes(key) + " in " + t.name() +
+                                      ": give one of 'time_s', 'event', 'height_above_ground_m', "
+                                      "'height_above_ellipsoid_m', 'mach', 'dynamic_pressure_Pa', "
+                                      "'speed_m_s', 'flight_path_angle_deg'");
+  Trigger tr;
+  tr.delay_s = t.number_or("delay_s", 0.0, kNonNegative);
+  if (*kind_key == "time_s") {
+    tr.kind = TriggerKind::time;
+    tr.value = *t.number("time_s", kNonNegative);
+    t.finish();
+    return tr;
+  }
+  if (*kind_key == "event") {
+    const auto [kind, name] =
+        t.choice<TriggerKind>("event",
+                              {{"liftoff", TriggerKind::liftoff},
+                               {"rail_exit", TriggerKind::rail_exit},
+                               {"apogee", TriggerKind::apogee},
+                               {"burnout", TriggerKind::burnout},
+                               {"stage_separation", TriggerKind::stage_separation}},
+                              std::nullopt);
+    tr.kind = kind;
+    if (kind == TriggerKind::burnout || kind == TriggerKind::stage_separation) {
+      tr.name = t.string_or("name", "");
+      if (!tr.name.empty()) {
+        std::vector<std::string> names;
+        for (const StageSettings& stage : vehicle.stages) {
+          if (kind == TriggerKind::stage_separation) {
+            names.push_back(stage.name);
+          } else {
+            for (const PropulsionUnitSettings& u : stage.units) names.push_back(u.name);
+          }
+        }
+        if (std::find(names.begin(), names.end(), tr.name) == names.end()) {
+          std::string message = std::string("no ") +
+                                (kind == TriggerKind::burnout ? "unit" : "stage") + " named " +
+                                in_double_quotes(tr.name) + " in [vehicle] (";
+          message += kind == TriggerKind::burnout ? "units: " : "stages: ";
+          for (std::size_t i = 0; i < names.size(); ++i)
+            message += (i > 0 ? ", " : "") + in_double_quotes(names[i]);
+          if (const auto near = nearest(tr.name, names))
+            message += "; did you mean " + in_double_quotes(*near) + "?";
+          t.fail_at("name", message + ")");
+        }
+      }
+    }
+    t.finish("event", name);
+    return tr;
+  }
+  static const std::pair<std::string_view, TriggerKind> conditions[] = {
+      {"height_above_ground_m", TriggerKind::height_above_ground},
+      {"height_above_ellipsoid_m", TriggerKind::height_above_ellipsoid},
+      {"mach", TriggerKind::mach},
+      {"dynamic_pressure_Pa", TriggerKind::dynamic_pressure},
+      {"speed_m_s", TriggerKind::speed},
+      {"flight_path_angle_deg", TriggerKind::flight_path_angle}};
+  for (const auto& [k, kind] : conditions)
+    if (k == *kind_key) tr.kind = kind;
+  const bool angle = tr.kind == TriggerKind::flight_path_angle;
+  tr.value = *t.number(*kind_key, angle ? kElevation : kAnyValue) * (angle ? kDegToRad : 1.0);
+  tr.crossing =
+      t.choice<Crossing>("crossing", {{"up", Crossing::up}, {"down", Crossing::down}}, std::nullopt)
+          .first;
+  // A condition the flight can never meet in its direction.
+  const bool down = tr.crossing == Crossing::down;
+  const bool non_negative = tr.kind == TriggerKind::mach ||
+                            tr.kind == TriggerKind::dynamic_pressure ||
+                            tr.kind == TriggerKind::speed;
+  if (tr.kind == TriggerKind::height_above_ground && down && !(tr.value > 0.0))
+    t.fail_at(*kind_key,
+              "this trigger can never fire: the flight ends at the ground (0 m) "
+              "before it descends through " +
+                  format_number(tr.value) + " m; give a height above 0");
+  if (non_negative && (down ? !(tr.value > 0.0) : tr.value < 0.0))
+    t.fail_at(*kind_key, "this trigger can never fire: " + std::string(*kind_key) +
+                             " is never below 0, so it never " +
+                             (down ? "falls through " : "rises through ") +
+                             format_number(tr.value));
+  t.finish();
+  return tr;
+}
+
 StageSettings read_stage(Table& t, std::size_t index) {
   StageSettings s;
   s.name = t.string_or("name", "stage " + std::to_string(index + 1));
@@ -1172,26 +1279,51 @@ StageSettings read_stage(Table& t, std::size_t index) {
                           "vacuum_thrust_N", "vacuum_isp_s", "nozzle_exit_area_m2", "throttle",
                           "throttle_file", "cutoff_time_s"});
   for (std::size_t i = 0; i < motors.size(); ++i) s.units.push_back(read_motor(motors[i], i));
-  t.finish();
+  // NOTE: the stage's triggers and finish() come once every stage is read (read_vehicle): a
+  // trigger may name a unit or stage of any of them.
   return s;
 }
 
-ParachuteSettings read_parachute(Table& t, std::size_t index) {
+/// A stage's ignition and separation triggers, and the check of its keys.
+void read_stage_triggers(Table& t, std::size_t index, VehicleSettings& v) {
+  StageSettings& s = v.stages[index];
+  if (t.has("ignition_trigger")) {
+    t.exclusive("ignition_delay_s", "ignition_trigger");
+    s.ignition_trigger = read_trigger(t, "ignition_trigger", v);
+  }
+  if (t.has("separation_trigger")) {
+    t.exclusive("separation_delay_s", "separation_trigger");
+    if (index + 1 == v.stages.size())
+      t.fail_at("separation_trigger",
+                "the last stage never separates (it carries the payload): remove "
+                "'separation_trigger'");
+    s.separation_trigger = read_trigger(t, "separation_trigger", v);
+  }
+  t.finish();
+}
+
+ParachuteSettings read_parachute(Table& t, std::size_t index, const VehicleSettings& v) {
   ParachuteSettings p;
   p.name = t.string_or("name", "parachute " + std::to_string(index + 1));
   p.cd_area_m2 = t.required_number("cd_area_m2", kNonNegative);
-  const auto [trigger, name] =
-      t.choice<ParachuteTrigger>("deploy",
-                                 {{"apogee", ParachuteTrigger::apogee},
-                                  {"height", ParachuteTrigger::descending_height_above_ground},
-                                  {"time", ParachuteTrigger::time}},
-                                 std::nullopt);
-  p.trigger = trigger;
-  if (trigger == ParachuteTrigger::descending_height_above_ground)
-    p.value = t.required_number("height_m", kNonNegative);
-  else if (trigger == ParachuteTrigger::time)
-    p.value = t.required_number("time_s", kNonNegative);
   p.lag_s = t.number_or("lag_s", 0.0, kNonNegative);
+  if (t.has("trigger")) {
+    t.exclusive("deploy", "trigger");
+    p.trigger = read_trigger(t, "trigger", v);
+    t.finish();
+    return p;
+  }
+  const auto [trigger, name] = t.choice<TriggerKind>("deploy",
+                                                     {{"apogee", TriggerKind::apogee},
+                                                      {"height", TriggerKind::height_above_ground},
+                                                      {"time", TriggerKind::time}},
+                                                     std::nullopt);
+  if (trigger == TriggerKind::height_above_ground)
+    p.trigger = Trigger::when(trigger, t.required_number("height_m", kNonNegative), Crossing::down);
+  else if (trigger == TriggerKind::time)
+    p.trigger = Trigger::at_time(t.required_number("time_s", kNonNegative));
+  else
+    p.trigger = Trigger::on(TriggerKind::apogee);
   t.finish("deploy", name);
   return p;
 }
@@ -1202,27 +1334,34 @@ void read_vehicle(Table& root, MissionSettings& m) {
   VehicleSettings& v = m.vehicle;
   v.name = t.string_or("name", "vehicle");
   v.payload_mass_kg = t.number_or("payload_mass_kg", 0.0, kNonNegative);
-  if (std::optional<Table> f =
-          t.table("fairing", {"mass_kg", "jettison_height_m", "jettison_time_s"})) {
+  if (!t.has("stages")) t.missing("stages", " (write at least one [[vehicle.stages]])");
+  std::vector<Table> stages =
+      t.tables("stages", {"name", "structure_mass_kg", "ignition_delay_s", "separation_delay_s",
+                          "ignition_trigger", "separation_trigger", "aerodynamics", "motors"});
+  for (std::size_t i = 0; i < stages.size(); ++i) v.stages.push_back(read_stage(stages[i], i));
+  for (std::size_t i = 0; i < stages.size(); ++i) read_stage_triggers(stages[i], i, v);
+  if (std::optional<Table> f = t.table(
+          "fairing", {"mass_kg", "jettison_height_m", "jettison_time_s", "jettison_trigger"})) {
     v.has_fairing = true;
     v.fairing.mass_kg = f->required_number("mass_kg", kNonNegative);
-    f->one_of("jettison_height_m", "jettison_time_s");
-    if (f->has("jettison_height_m")) {
-      v.fairing.trigger = FairingTrigger::height;
-      v.fairing.value = *f->number("jettison_height_m");
+    f->exclusive("jettison_height_m", "jettison_trigger");
+    f->exclusive("jettison_time_s", "jettison_trigger");
+    if (f->has("jettison_trigger")) {
+      v.fairing.trigger = read_trigger(*f, "jettison_trigger", v);
     } else {
-      v.fairing.trigger = FairingTrigger::time;
-      v.fairing.value = *f->number("jettison_time_s", kNonNegative);
+      f->one_of("jettison_height_m", "jettison_time_s");
+      if (f->has("jettison_height_m")) {
+        v.fairing.trigger = Trigger::when(TriggerKind::height_above_ellipsoid,
+                                          *f->number("jettison_height_m"), Crossing::up);
+      } else {
+        v.fairing.trigger = Trigger::at_time(*f->number("jettison_time_s", kNonNegative));
+      }
     }
   }
-  if (!t.has("stages")) t.missing("stages", " (write at least one [[vehicle.stages]])");
-  std::vector<Table> stages = t.tables("stages", {"name", "structure_mass_kg", "ignition_delay_s",
-                                                  "separation_delay_s", "aerodynamics", "motors"});
-  for (std::size_t i = 0; i < stages.size(); ++i) v.stages.push_back(read_stage(stages[i], i));
-  std::vector<Table> chutes =
-      t.tables("parachutes", {"name", "cd_area_m2", "deploy", "height_m", "time_s", "lag_s"});
+  std::vector<Table> chutes = t.tables(
+      "parachutes", {"name", "cd_area_m2", "deploy", "height_m", "time_s", "lag_s", "trigger"});
   for (std::size_t i = 0; i < chutes.size(); ++i)
-    v.parachutes.push_back(read_parachute(chutes[i], i));
+    v.parachutes.push_back(read_parachute(chutes[i], i, v));
   guarded(root.source(), t.location(), [&] { v.validate(); });
   t.finish();
 }
@@ -1233,41 +1372,49 @@ void read_steering(Table& root, MissionSettings& m) {
   std::optional<Table> t = root.table("steering", {"phases"});
   if (!t) return;
   if (!t->has("phases")) t->missing("phases", " (write at least one [[steering.phases]])");
-  std::vector<Table> phases = t->tables(
-      "phases", {"start_time_s", "start_event", "mode", "epsilon_deg", "epsilon_file", "mu_deg",
-                 "mu_file", "elevation_deg", "elevation_file", "azimuth_deg", "azimuth_file"});
+  std::vector<Table> phases =
+      t->tables("phases", {"start_time_s", "start_event", "start_trigger", "mode", "epsilon_deg",
+                           "epsilon_file", "mu_deg", "mu_file", "elevation_deg", "elevation_file",
+                           "azimuth_deg", "azimuth_file"});
   m.steering.phases.clear();
   const Column time{"time_s", kNonNegative};
   for (std::size_t k = 0; k < phases.size(); ++k) {
     Table& p = phases[k];
     SteeringPhase phase;
     if (k == 0) {
-      phase.start_time_s = p.number_or("start_time_s", 0.0);
-      if (phase.start_time_s != 0.0)
+      const double start = p.number_or("start_time_s", 0.0);
+      if (start != 0.0)
         p.fail_at("start_time_s",
                   "the first steering phase starts at launch: 'start_time_s' "
                   "must be 0, found " +
-                      format_number(phase.start_time_s));
-      if (p.has("start_event"))
-        p.fail_at("start_event", "the first steering phase starts at launch: remove 'start_event'");
+                      format_number(start));
+      for (const std::string_view key : {"start_event", "start_trigger"})
+        if (p.has(key))
+          p.fail_at(key, "the first steering phase starts at launch: remove " + in_quotes(key));
+    } else if (p.has("start_trigger")) {
+      p.exclusive("start_time_s", "start_trigger");
+      p.exclusive("start_event", "start_trigger");
+      phase.start = read_trigger(p, "start_trigger", m.vehicle);
     } else if (p.has("start_event")) {
       p.one_of("start_time_s", "start_event");
-      phase.start_trigger =
-          p.choice<SteeringTrigger>("start_event",
-                                    {{"liftoff", SteeringTrigger::liftoff},
-                                     {"rail_exit", SteeringTrigger::rail_exit},
-                                     {"burnout", SteeringTrigger::burnout},
-                                     {"stage_separation", SteeringTrigger::stage_separation}},
-                                    "liftoff")
-              .first;
-      phase.start_time_s = m.steering.phases.back().start_time_s;
+      phase.start =
+          Trigger::on(p.choice<TriggerKind>("start_event",
+                                            {{"liftoff", TriggerKind::liftoff},
+                                             {"rail_exit", TriggerKind::rail_exit},
+                                             {"burnout", TriggerKind::burnout},
+                                             {"stage_separation", TriggerKind::stage_separation}},
+                                            "liftoff")
+                          .first);
     } else {
-      const double previous = m.steering.phases.back().start_time_s;
-      phase.start_time_s = p.required_number("start_time_s", kNonNegative);
-      if (!(phase.start_time_s > previous))
+      phase.start = Trigger::at_time(p.required_number("start_time_s", kNonNegative));
+      // NOTE: after the last phase that starts at a time (those at events start when they come).
+      double previous = 0.0;
+      for (const SteeringPhase& before : m.steering.phases)
+        if (before.start.kind == TriggerKind::time) previous = before.start.value;
+      if (!(phase.start.value > previous))
         p.fail_at("start_time_s", "'start_time_s' must be greater than the previous phase's (" +
                                       format_number(previous) + "), found " +
-                                      format_number(phase.start_time_s));
+                                      format_number(phase.start.value));
     }
     const auto [mode, name] =
         p.choice<SteeringMode>("mode",
@@ -1334,11 +1481,12 @@ void read_integration(Table& root, MissionSettings& m) {
 }
 
 void read_end(Table& root, MissionSettings& m) {
-  std::optional<Table> t =
-      root.table("end", {"max_time_s", "stop_at_impact", "stop_at_apogee", "insertion",
-                         "insertion_energy_J_kg", "insertion_height_m", "stop_at_insertion"});
+  std::optional<Table> t = root.table(
+      "end", {"max_time_s", "stop_at_impact", "stop_at_apogee", "insertion",
+              "insertion_energy_J_kg", "insertion_height_m", "stop_at_insertion", "trigger"});
   if (!t) return;
   EndConditions& e = m.end;
+  if (t->has("trigger")) e.trigger = read_trigger(*t, "trigger", m.vehicle);
   e.max_time_s = t->number_or("max_time_s", e.max_time_s, kPositive);
   e.stop_at_impact = t->boolean_or("stop_at_impact", e.stop_at_impact);
   e.stop_at_apogee = t->boolean_or("stop_at_apogee", e.stop_at_apogee);

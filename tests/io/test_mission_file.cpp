@@ -154,7 +154,6 @@ TEST_F(MissionFile, CalistoMatchesTheMissionBuiltByCode) {
     EXPECT_EQ(p.name, cp.name);
     EXPECT_EQ(p.cd_area_m2, cp.cd_area_m2);
     EXPECT_EQ(p.trigger, cp.trigger);
-    EXPECT_EQ(p.value, cp.value);
     EXPECT_EQ(p.lag_s, cp.lag_s);
   }
   EXPECT_EQ(m.end.max_time_s, 600.0);
@@ -380,8 +379,8 @@ cutoff_time_s = 250.0
   EXPECT_EQ(v.payload_mass_kg, 150.0);
   ASSERT_TRUE(v.has_fairing);
   EXPECT_EQ(v.fairing.mass_kg, 40.0);
-  EXPECT_EQ(v.fairing.trigger, FairingTrigger::height);
-  EXPECT_EQ(v.fairing.value, 110000.0);
+  EXPECT_EQ(v.fairing.trigger,
+            Trigger::when(TriggerKind::height_above_ellipsoid, 110000.0, Crossing::up));
   ASSERT_EQ(v.stages.size(), 2u);
   EXPECT_EQ(v.launch_mass(), 150.0 + 40.0 + 2000.0 + 20500.0 + 380.0 + 300.0 + 2500.0);
 
@@ -451,7 +450,7 @@ mode = "attitude"
 start_event = "rail_exit"
 )");
   ASSERT_EQ(m.steering.phases.size(), 2u);
-  EXPECT_EQ(m.steering.phases[1].start_trigger, SteeringTrigger::rail_exit);
+  EXPECT_EQ(m.steering.phases[1].start, Trigger::on(TriggerKind::rail_exit));
   EXPECT_EQ(m.steering.phases[1].mode, SteeringMode::velocity_relative);
   EXPECT_NE(error_of(kFreeStart + kBall + R"(
 [[steering.phases]]
@@ -485,11 +484,11 @@ mu_deg = 1.0
   ASSERT_EQ(m.steering.phases.size(), 3u);
   const SteeringPhase& p0 = m.steering.phases[0];
   EXPECT_EQ(p0.mode, SteeringMode::attitude);
-  EXPECT_EQ(p0.start_time_s, 0.0);
+  EXPECT_EQ(p0.start, Trigger::at_time(0.0));
   expect_constant(p0.elevation_rad, 0.5 * kPi, "vertical rise");
   expect_constant(p0.azimuth_rad, 0.0, "default azimuth");
   const SteeringPhase& p1 = m.steering.phases[1];
-  EXPECT_EQ(p1.start_time_s, 10.0);
+  EXPECT_EQ(p1.start, Trigger::at_time(10.0));
   expect_same_table(p1.elevation_rad,
                     LinearTable({10.0, 20.0}, {85.0 * kDegToRad, 60.0 * kDegToRad}), "pitch file");
   expect_constant(p1.azimuth_rad, 95.0 * kDegToRad, "azimuth");
@@ -684,8 +683,8 @@ record_trajectory = false
 record_events = false
 )");
   EXPECT_EQ(m.vehicle.parachutes[0].name, "parachute 1");
-  EXPECT_EQ(m.vehicle.parachutes[0].trigger, ParachuteTrigger::time);
-  EXPECT_EQ(m.vehicle.parachutes[0].value, 12.0);
+  EXPECT_EQ(m.vehicle.parachutes[0].trigger.kind, TriggerKind::time);
+  EXPECT_EQ(m.vehicle.parachutes[0].trigger.value, 12.0);
   EXPECT_EQ(m.vehicle.parachutes[0].lag_s, 0.0);
   EXPECT_EQ(m.formulation, Formulation::flight_path);
   EXPECT_EQ(m.integrator.stepper, StepperKind::rkf78);

@@ -164,7 +164,7 @@ TEST(FlightEngine, StagingMassBookkeepingMatchesHandComputation) {
   m.vehicle.stages = {core, upper};
   m.vehicle.payload_mass_kg = 500.0;
   m.vehicle.has_fairing = true;
-  m.vehicle.fairing = {100.0, FairingTrigger::time, 60.0};
+  m.vehicle.fairing = {100.0, Trigger::at_time(60.0)};
   m.end.max_time_s = 400.0;
   const FlightResult r = simulate(m);
 
@@ -208,7 +208,7 @@ TEST(FlightEngine, SteeringPhaseStartsAtAnEvent) {
   SteeringPhase vertical;
   vertical.mode = SteeringMode::attitude;
   SteeringPhase turn;
-  turn.start_trigger = SteeringTrigger::rail_exit;
+  turn.start = Trigger::on(TriggerKind::rail_exit);
   m.steering.phases = {vertical, turn};
   m.end.max_time_s = 2.0;
   m.output.interval_s = 0.5;
@@ -285,7 +285,8 @@ TEST(FlightEngine, ShortEventInsideOneStepIsFound) {
     m.free_start = f;
     m.vehicle.stages.push_back(inert_stage(10.0));
     m.vehicle.has_fairing = true;
-    m.vehicle.fairing = {1.0, FairingTrigger::height, 400.0};
+    m.vehicle.fairing = {
+        1.0, Trigger::when(TriggerKind::height_above_ellipsoid, 400.0, Crossing::up)};
     return simulate(m);
   };
   const double g = kStandardGravity, v0 = 100.0;

@@ -70,8 +70,7 @@ MissionSettings parachute_descent(double height_m) {
   m.vehicle.stages.push_back(s);
   ParachuteSettings chute;
   chute.cd_area_m2 = 8.0;
-  chute.trigger = ParachuteTrigger::time;
-  chute.value = 0.5;
+  chute.trigger = Trigger::at_time(0.5);
   m.vehicle.parachutes.push_back(chute);
   m.end.max_time_s = 1e5;
   m.output.interval_s = 0.0;

@@ -8,26 +8,25 @@
 //  towards
 //    east: a vertical rise (θ = 90°), a pitch-over kick, or any pitch program.
 // A program is a list of phases, entered in order; phase k starts at its start time (since launch,
-// s) or at an event (lift-off, rail exit, a burnout, a stage separation) and runs until phase k+1
-// starts. Angle tables are in radians vs time since launch; one node means a constant.
+// s), at an event or a condition (vehicle/trigger.hpp) and runs until phase k+1 starts. Angle tables are in radians vs time since launch; one node means a constant.
 // While on the launch rail the thrust is along the rail, whatever the program says.
 #pragma once
 
 #include <vector>
 
 #include "ascent/math/interpolation.hpp"
+#include "ascent/vehicle/trigger.hpp"
 
 namespace ascent {
 
 enum class SteeringMode { velocity_relative, attitude };
 
-/// What starts a steering phase (the first phase starts at launch).
-enum class SteeringTrigger { time, liftoff, rail_exit, burnout, stage_separation };
-
 struct SteeringPhase {
   SteeringMode mode = SteeringMode::velocity_relative;
-  SteeringTrigger start_trigger = SteeringTrigger::time;
-  double start_time_s = 0.0;                            ///< used when start_trigger is time
+  /// What starts the phase once the one before has started (the first phase starts at launch).
+  /// NOTE: a phase's trigger is live only while the phase before it flies, except a time, which
+  /// starts its phase at that time whatever flies then.
+  Trigger start = Trigger::at_time(0.0);
   LinearTable epsilon_rad = LinearTable({0.0}, {0.0});  ///< velocity_relative
   LinearTable mu_rad = LinearTable({0.0}, {0.0});       ///< velocity_relative
   LinearTable elevation_rad = LinearTable({0.0}, {0.5 * 3.14159265358979323846});  ///< attitude

@@ -108,6 +108,8 @@ struct EndConditions {
   InsertionTarget insertion = InsertionTarget::none;
   double insertion_value = 0.0;
   bool stop_at_insertion = true;
+  /// Ends the flight when it fires (after its delay), whatever else is armed.
+  std::optional<Trigger> trigger;
 };
 
 struct OutputSettings {

@@ -65,6 +65,7 @@ enum class EventKind {
   orbit_insertion,
   impact,
   end_time,
+  end_trigger,  ///< the end of the flight by its [end] trigger
 };
 
 const char* to_string(EventKind kind);
@@ -83,7 +84,7 @@ struct Extremum {
 };
 
 struct Summary {
-  std::string termination;  ///< "impact", "apogee", "orbit insertion", "end time"
+  std::string termination;  ///< "impact", "apogee", "orbit insertion", "end time", "end trigger"
   double final_time_s = 0.0;
   std::optional<Sample> apogee;
   std::optional<Sample> rail_exit;

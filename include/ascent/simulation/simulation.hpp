@@ -1,15 +1,14 @@
 // Flies one mission: integrates the equations of motion segment by segment between discontinuities,
-// locates events on the dense output, applies their actions and builds the results.
+// locates events on the dense output, hands their actions to the sequence and builds the results.
 //
-// Events follow one contract (Orekit/heyoka style): a switching function g(t, x), a crossing
-// direction, a terminal flag and an action. Built in: lift-off, rail exit, Mach 1, maximum dynamic
-// pressure (g = dq/dt, decreasing), apogee (g = dh/dt of the height above the ellipsoid,
-// decreasing), parachute heights, fairing height, impact (height above the ground, decreasing),
-// orbit insertion (a target energy or apsis height of the osculating Kepler orbit, increasing).
-// Timed events — ignitions, thrust-curve nodes, burnouts, separations, deployments, steering
-// switches, the end time — are landed on exactly. Located to
-// IntegratorSettings::event_time_tolerance_s (Illinois regula falsi, Dowell & Jarratt 1971) on the
-// dense output.
+// Three parts (each its own header): the event detectors (event_detector.hpp: one object per
+// event, made by a factory from the settings: lift-off, rail exit, Mach 1, maximum dynamic
+// pressure, apogee, impact, orbit insertion and every condition trigger); the sequencer
+// (sequencer.hpp: ignitions, burnouts, separations, jettisons, deployments, steering switches,
+// the end, the records and the summary); and the integration loop here, which integrates, samples
+// every armed detector at least every max_check_s inside each step, locates the first crossing
+// to its threshold (Illinois regula falsi, Dowell & Jarratt 1971) and calls its handler. Timed
+// actions are landed on exactly.
 #pragma once
 
 #include "ascent/simulation/mission.hpp"

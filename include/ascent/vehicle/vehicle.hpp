@@ -8,11 +8,13 @@
 // at separation. The last stage is never separated: it carries the payload.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "ascent/vehicle/aerodynamics.hpp"
 #include "ascent/vehicle/propulsion.hpp"
+#include "ascent/vehicle/trigger.hpp"
 
 namespace ascent {
 
@@ -26,27 +28,26 @@ struct StageSettings {
   double ignition_delay_s = 0.0;
   /// Delay from the burnout of this stage's last non-jettisoned unit to its separation.
   double separation_delay_s = 0.0;
+  /// In place of the delays: what ignites the stage (its units' own delays still apply) and what
+  /// separates it (the last stage never separates). A separation before the stage's units have
+  /// burnt out cuts them off.
+  std::optional<Trigger> ignition_trigger;
+  std::optional<Trigger> separation_trigger;
 };
-
-enum class FairingTrigger { time, height };
 
 struct FairingSettings {
   double mass_kg = 0.0;
-  FairingTrigger trigger = FairingTrigger::height;
-  double value = 0.0;  ///< time since launch (s) or height above the ellipsoid (m), crossed upwards
-};
-
-enum class ParachuteTrigger {
-  apogee,                          ///< at apogee
-  descending_height_above_ground,  ///< when descending through `value` m above the ground
-  time,                            ///< at `value` s after launch
+  /// What jettisons it (a mission file's jettison_height_m: the height above the ellipsoid
+  /// crossed upwards; jettison_time_s: a time since launch).
+  Trigger trigger = Trigger::when(TriggerKind::height_above_ellipsoid, 0.0, Crossing::up);
 };
 
 struct ParachuteSettings {
   std::string name = "parachute";
   double cd_area_m2 = 0.0;  ///< C_D S of the canopy
-  ParachuteTrigger trigger = ParachuteTrigger::apogee;
-  double value = 0.0;
+  /// What deploys it (the canopy is full lag_s later). A mission file's deploy = "height" is the
+  /// height above the ground crossed downwards.
+  Trigger trigger = Trigger::on(TriggerKind::apogee);
   /// Time from the trigger to the full canopy (RocketPy's lag): C_D S is added as a step then.
   double lag_s = 0.0;
 };

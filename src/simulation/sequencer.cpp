@@ -1,0 +1,538 @@
+#include "ascent/simulation/sequencer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ascent {
+
+namespace {
+
+/// The events whose states the summary keeps (see OutputSettings::record_events).
+bool builds_summary(EventKind kind) {
+  return kind == EventKind::rail_exit || kind == EventKind::burnout || kind == EventKind::apogee ||
+         kind == EventKind::impact;
+}
+
+/// Whether a recorded event is what a flight-event trigger waits for.
+bool matches(const Trigger& trigger, EventKind kind, const std::string& label, int apogees) {
+  switch (trigger.kind) {
+    case TriggerKind::liftoff:
+      return kind == EventKind::liftoff;
+    case TriggerKind::rail_exit:
+      return kind == EventKind::rail_exit;
+    case TriggerKind::apogee:
+      return kind == EventKind::apogee && apogees == 1;
+    case TriggerKind::burnout:
+      return kind == EventKind::burnout && (trigger.name.empty() || trigger.name == label);
+    case TriggerKind::stage_separation:
+      return kind == EventKind::stage_separation && (trigger.name.empty() || trigger.name == label);
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+FlightSequencer::FlightSequencer(const MissionSettings& mission, FlightModel& model,
+                                 SampleSink* sink)
+    : mission_(mission),
+      model_(model),
+      sink_(sink),
+      points_(model),
+      geodesic_(mission.planet.equatorial_radius_m,
+                mission.planet.is_flat() ? 0.0 : mission.planet.flattening) {
+  timed_.reserve(64 + 4 * model_.units.size());
+  result_.events.reserve(64);
+  launch_point_ = mission.launch ? mission.launch->site : mission.free_start->position;
+  // The actions that wait for a trigger, in the order their time triggers are scheduled.
+  const auto& phases = mission.steering.phases;
+  for (std::size_t k = 1; k < phases.size(); ++k)
+    actions_.push_back({ActionKind::steering_phase, static_cast<int>(k), phases[k].start});
+  if (mission.vehicle.has_fairing)
+    actions_.push_back({ActionKind::fairing, 0, mission.vehicle.fairing.trigger});
+  for (std::size_t i = 0; i < mission.vehicle.parachutes.size(); ++i)
+    actions_.push_back(
+        {ActionKind::parachute, static_cast<int>(i), mission.vehicle.parachutes[i].trigger});
+  const auto& stages = mission.vehicle.stages;
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    if (stages[s].ignition_trigger)
+      actions_.push_back(
+          {ActionKind::stage_ignition, static_cast<int>(s), *stages[s].ignition_trigger});
+    if (stages[s].separation_trigger && s + 1 < stages.size())
+      actions_.push_back(
+          {ActionKind::stage_separation, static_cast<int>(s), *stages[s].separation_trigger});
+  }
+  if (mission.end.trigger) actions_.push_back({ActionKind::end, 0, *mission.end.trigger});
+  firing_.reserve(2 * actions_.size() + 4);
+}
+
+void FlightSequencer::start(double t, const State& x, const Geodetic& launch_point) {
+  launch_point_ = launch_point;
+  launch_height_ = launch_point.height_m;
+  schedule_stage_ignition(0, t);
+  // NOTE: time triggers are scheduled at the start, whatever flies when they come (a steering
+  // phase at a time starts then even if the phase before started late).
+  for (std::size_t i = 0; i < actions_.size(); ++i) {
+    TriggeredAction& a = actions_[i];
+    if (a.trigger.kind != TriggerKind::time || a.kind == ActionKind::stage_ignition) continue;
+    a.pending = false;
+    schedule(a.trigger.value + a.trigger.delay_s, Timed::action, static_cast<int>(i));
+  }
+  schedule(mission_.end.max_time_s, Timed::end, 0);
+  // NOTE: the steering tables are piecewise linear in time: their nodes are kinks in the thrust
+  // direction, landed on like a thrust curve's (a step across one loses the method's order).
+  for (const SteeringPhase& phase : mission_.steering.phases)
+    for (const LinearTable* table :
+         {&phase.epsilon_rad, &phase.mu_rad, &phase.elevation_rad, &phase.azimuth_rad})
+      for (const double node : table->x())
+        if (node > 0.0 && node < mission_.end.max_time_s)
+          schedule(node, Timed::node, kSteeringNode);
+  record(EventKind::start, "", t, x);
+}
+
+bool FlightSequencer::is_live(std::size_t i) const {
+  const TriggeredAction& a = actions_[i];
+  if (!a.pending) return false;
+  switch (a.kind) {
+    case ActionKind::steering_phase:
+      return model_.mode.steering_phase == a.index - 1;
+    case ActionKind::fairing:
+      return model_.mode.fairing_attached;
+    case ActionKind::stage_ignition:
+    case ActionKind::stage_separation:
+      return model_.mode.stage == a.index;
+    case ActionKind::parachute:
+    case ActionKind::end:
+      return true;
+  }
+  return false;
+}
+
+// ---- scheduling ---------------------------------------------------------------------------
+
+void FlightSequencer::schedule_stage_ignition(int stage, double t) {
+  const StageSettings& s = mission_.vehicle.stages[static_cast<std::size_t>(stage)];
+  if (s.ignition_trigger) {
+    // NOTE: a time trigger of the first stage is a time since launch, like every time.
+    for (std::size_t i = 0; i < actions_.size(); ++i) {
+      TriggeredAction& a = actions_[i];
+      if (a.kind != ActionKind::stage_ignition || a.index != stage) continue;
+      if (a.trigger.kind == TriggerKind::time) {
+        a.pending = false;
+        schedule(std::max(t, a.trigger.value) + a.trigger.delay_s, Timed::action,
+                 static_cast<int>(i));
+      }
+    }
+    return;
+  }
+  for (std::size_t u = 0; u < model_.units.size(); ++u)
+    if (model_.units[u].stage == stage)
+      schedule(t + s.ignition_delay_s + model_.units[u].unit.ignition_delay(), Timed::ignition,
+               static_cast<int>(u));
+}
+
+void FlightSequencer::ignite_stage(int stage, double t) {
+  for (std::size_t u = 0; u < model_.units.size(); ++u)
+    if (model_.units[u].stage == stage)
+      schedule(t + model_.units[u].unit.ignition_delay(), Timed::ignition, static_cast<int>(u));
+}
+
+double FlightSequencer::next_time() const {
+  double tn = std::numeric_limits<double>::infinity();
+  for (const TimedAction& e : timed_) tn = std::min(tn, e.time);
+  return tn;
+}
+
+void FlightSequencer::run_timed_actions(double t, State& x) {
+  // NOTE: actions scheduled by an action at the same instant (zero delays) run in this loop too.
+  for (;;) {
+    auto it = std::min_element(
+        timed_.begin(), timed_.end(),
+        [](const TimedAction& a, const TimedAction& b) { return a.time < b.time; });
+    if (it == timed_.end() || it->time > t) return;
+    const TimedAction e = *it;
+    timed_.erase(it);
+    run_timed(e, t, x);
+    if (done_) return;
+  }
+}
+
+void FlightSequencer::run_timed(const TimedAction& e, double t, State& x) {
+  FlightMode& mode = model_.mode;
+  switch (e.kind) {
+    case Timed::ignition: {
+      UnitRuntime& u = model_.units[static_cast<std::size_t>(e.index)];
+      if (!u.attached) return;  // separated before its ignition came
+      u.burning = true;
+      u.ignition_time_s = t;
+      mode.power_on = true;
+      note_jump_in_forces();
+      schedule(t + u.unit.burn_time(), Timed::burnout, e.index);
+      for (double tau : u.unit.breakpoints()) schedule(t + tau, Timed::node, e.index);
+      record(EventKind::ignition, u.unit.name(), t, x);
+      liftoff_checked_ = mode.lifted_off;
+      break;
+    }
+    case Timed::node:
+      break;
+    case Timed::burnout:
+      cut_off(static_cast<std::size_t>(e.index), t, x);
+      break;
+    case Timed::separation:
+      separate(e.index, t, x);
+      break;
+    case Timed::parachute_deploy: {
+      const ParachuteSettings& p = mission_.vehicle.parachutes[static_cast<std::size_t>(e.index)];
+      mode.parachute_cd_area_m2 += p.cd_area_m2;
+      note_jump_in_forces();
+      parachute_opened_ = true;
+      record(EventKind::parachute_deployed, p.name, t, x);
+      break;
+    }
+    case Timed::action:
+      run_action(static_cast<std::size_t>(e.index), t, x);
+      break;
+    case Timed::end:
+      record(EventKind::end_time, "", t, x);
+      terminate("end time", t);
+      break;
+  }
+}
+
+void FlightSequencer::fire(std::size_t i, double t, const State& x) {
+  TriggeredAction& a = actions_[i];
+  a.pending = false;
+  // NOTE: a steering switch with no delay is applied at once, in the restart its trigger makes;
+  // the other actions go through the schedule, which runs them at the restart's instant.
+  if (a.kind == ActionKind::steering_phase && a.trigger.delay_s == 0.0) {
+    State xa = x;
+    run_action(i, t, xa);
+    return;
+  }
+  schedule(t + a.trigger.delay_s, Timed::action, static_cast<int>(i));
+}
+
+void FlightSequencer::run_action(std::size_t i, double t, State& x) {
+  const TriggeredAction& a = actions_[i];
+  switch (a.kind) {
+    case ActionKind::steering_phase:
+      // NOTE: a time trigger may come after a later phase's event trigger: never step back.
+      if (a.index <= model_.mode.steering_phase && a.trigger.kind != TriggerKind::time) return;
+      model_.mode.steering_phase = a.index;
+      note_jump_in_forces();
+      record(EventKind::steering_switch, std::to_string(a.index), t, x);
+      break;
+    case ActionKind::parachute: {
+      const ParachuteSettings& p = mission_.vehicle.parachutes[static_cast<std::size_t>(a.index)];
+      record(EventKind::parachute_trigger, p.name, t, x);
+      schedule(t + p.lag_s, Timed::parachute_deploy, a.index);
+      break;
+    }
+    case ActionKind::fairing:
+      if (model_.mode.fairing_attached) jettison_fairing(t, x);
+      break;
+    case ActionKind::stage_ignition:
+      if (model_.mode.stage == a.index) ignite_stage(a.index, t);
+      break;
+    case ActionKind::stage_separation:
+      if (model_.mode.stage == a.index) separate(a.index, t, x);
+      break;
+    case ActionKind::end:
+      record(EventKind::end_trigger, "", t, x);
+      terminate("end trigger", t);
+      break;
+  }
+}
+
+void FlightSequencer::fire_actions_on(EventKind kind, const std::string& label, double t,
+                                      const State& x) {
+  // NOTE: the actions live when the event happens fire; one that fires may make another live
+  // (the next steering phase), which waits for the next such event. firing_ is a stack: firing
+  // records events, whose own matches go above this call's and are gone when they return.
+  const std::size_t base = firing_.size();
+  for (std::size_t i = 0; i < actions_.size(); ++i)
+    if (actions_[i].trigger.is_flight_event() && is_live(i) &&
+        matches(actions_[i].trigger, kind, label, apogees_))
+      firing_.push_back(i);
+  const std::size_t end = firing_.size();
+  for (std::size_t k = base; k < end; ++k) fire(firing_[k], t, x);
+  firing_.resize(base);
+}
+
+// ---- actions ------------------------------------------------------------------------------
+
+void FlightSequencer::cut_off(std::size_t index, double t, State& x) {
+  UnitRuntime& u = model_.units[index];
+  if (!u.burning) return;
+  u.burning = false;
+  u.cutoff_time_s = t;
+  note_jump_in_forces();
+  // Any pending burnout or node of this unit is void now (cut-off before its planned burnout).
+  std::erase_if(timed_, [&](const TimedAction& e) {
+    return (e.kind == Timed::burnout || e.kind == Timed::node) &&
+           e.index == static_cast<int>(index);
+  });
+  FlightMode& mode = model_.mode;
+  mode.power_on = std::any_of(model_.units.begin(), model_.units.end(),
+                              [](const UnitRuntime& r) { return r.burning; });
+  const std::size_t at = result_.events.size();
+  record(EventKind::burnout, u.unit.name(), t, x);
+  // NOTE: the burnout's own record, not what its triggers recorded after it.
+  result_.summary.burnouts.push_back(result_.events[at]);
+  if (u.unit.jettison_at_burnout()) {
+    const double left =
+        u.unit.propellant_mass() - u.unit.propellant_consumed(u.cutoff_time_s - u.ignition_time_s);
+    drop_mass(x, u.unit.dry_mass() + left, u.unit.name());
+    u.attached = false;
+    record(EventKind::booster_jettison, u.unit.name(), t, x, u.unit.dry_mass() + left);
+  }
+  // A stage separates once all its units have burnt out; the last stage stays. A stage with a
+  // separation trigger waits for it instead.
+  const int s = u.stage;
+  if (mission_.vehicle.stages[static_cast<std::size_t>(s)].separation_trigger) return;
+  const bool stage_done =
+      std::all_of(model_.units.begin(), model_.units.end(), [&](const UnitRuntime& r) {
+        return r.stage != s || (!std::isnan(r.ignition_time_s) && !r.burning);
+      });
+  const bool pending_ignition =
+      std::any_of(timed_.begin(), timed_.end(), [&](const TimedAction& e) {
+        return e.kind == Timed::ignition &&
+               model_.units[static_cast<std::size_t>(e.index)].stage == s;
+      });
+  if (stage_done && !pending_ignition && s + 1 < static_cast<int>(mission_.vehicle.stages.size()))
+    schedule(t + mission_.vehicle.stages[static_cast<std::size_t>(s)].separation_delay_s,
+             Timed::separation, s);
+}
+
+void FlightSequencer::separate(int s, double t, State& x) {
+  // NOTE: a separation by trigger may come while the stage's units still burn.
+  for (std::size_t u = 0; u < model_.units.size(); ++u)
+    if (model_.units[u].stage == s && model_.units[u].burning) cut_off(u, t, x);
+  const StageSettings& stage = mission_.vehicle.stages[static_cast<std::size_t>(s)];
+  double dropped = stage.structure_mass_kg;
+  for (UnitRuntime& u : model_.units) {
+    if (u.stage != s || !u.attached) continue;
+    const double burnt = std::isnan(u.ignition_time_s)
+                             ? 0.0
+                             : u.unit.propellant_consumed(u.cutoff_time_s - u.ignition_time_s);
+    dropped += u.unit.dry_mass() + u.unit.propellant_mass() - burnt;
+    u.attached = false;
+    u.burning = false;
+  }
+  drop_mass(x, dropped, stage.name);
+  model_.mode.stage = s + 1;
+  record(EventKind::stage_separation, stage.name, t, x, dropped);
+  schedule_stage_ignition(s + 1, t);
+}
+
+void FlightSequencer::drop_mass(State& x, double dm, const std::string& what) {
+  if (!(x[6] - dm > 0.0))
+    throw DomainError("jettisoning '" + what + "' would leave no mass: check the masses");
+  x[6] -= dm;
+  note_jump_in_forces();
+}
+
+void FlightSequencer::jettison_fairing(double t, State& x) {
+  drop_mass(x, mission_.vehicle.fairing.mass_kg, "fairing");
+  model_.mode.fairing_attached = false;
+  record(EventKind::fairing_jettison, "fairing", t, x, mission_.vehicle.fairing.mass_kg);
+}
+
+void FlightSequencer::check_liftoff_at_start(double t, State& x) {
+  liftoff_checked_ = true;
+  if (model_.mode.lifted_off || !mission_.launch) return;
+  if (model_.rail_acceleration(t, x) > 0.0) {
+    lift_off(t, x);
+    x = after_action_;
+  }
+}
+
+void FlightSequencer::lift_off(double t, const State& x) {
+  model_.mode.lifted_off = true;
+  note_jump_in_forces();
+  // NOTE: the vehicle has not moved on the pad; the state is set to exactly that, dropping the
+  // integration error of the planet's rotation carried in ICP.
+  after_action_ = model_.from_relative(t, {model_.rail_origin_pcpf(), Vec3::Zero()}, x[6]);
+  record(EventKind::liftoff, "", t, after_action_);
+  if (!(mission_.launch->rail_length_m > 0.0)) leave_rail(t, after_action_);
+}
+
+void FlightSequencer::leave_rail(double t, const State& x) {
+  model_.mode.on_rail = false;
+  note_jump_in_forces();
+  if (mission_.launch->rail_length_m > 0.0) {
+    record(EventKind::rail_exit, "", t, x);
+    result_.summary.rail_exit = result_.events.back().state;
+  }
+}
+
+void FlightSequencer::apogee(double t, const State& x) {
+  ++apogees_;
+  const std::size_t at = result_.events.size();
+  record(EventKind::apogee, "", t, x);
+  // NOTE: every apogee is recorded (an orbit has one per revolution); the summary keeps the first.
+  if (apogees_ == 1) result_.summary.apogee = result_.events[at].state;
+  if (mission_.end.stop_at_apogee) terminate("apogee", t);
+}
+
+void FlightSequencer::impact(double t, const State& x) {
+  const std::size_t at = result_.events.size();
+  record(EventKind::impact, "", t, x);
+  result_.summary.impact = result_.events[at].state;
+  if (mission_.end.stop_at_impact) terminate("impact", t);
+}
+
+void FlightSequencer::insert(double t, const State& x) {
+  inserted_ = true;
+  after_action_ = x;
+  for (std::size_t u = 0; u < model_.units.size(); ++u)
+    if (model_.units[u].burning) cut_off(u, t, after_action_);
+  record(EventKind::orbit_insertion, "", t, after_action_);
+  if (mission_.end.stop_at_insertion) terminate("orbit insertion", t);
+}
+
+void FlightSequencer::terminate(const char* why, double t) {
+  done_ = true;
+  result_.summary.termination = why;
+  result_.summary.final_time_s = t;
+}
+
+// ---- records ------------------------------------------------------------------------------
+
+void FlightSequencer::record(EventKind kind, const std::string& label, double t, const State& x,
+                             double jettisoned_kg) {
+  points_.invalidate();  // an event's action may have changed the mode
+  if (mission_.output.record_events || builds_summary(kind))
+    result_.events.push_back({kind, label, make_sample(t, x), jettisoned_kg});
+  track_extrema(t, points_.at(t, x), x[6]);
+  fire_actions_on(kind, label, t, x);
+}
+
+void FlightSequencer::emit(const Sample& s) {
+  if (sink_) {
+    sink_->on_sample(s);
+  } else if (mission_.output.record_trajectory) {
+    result_.trajectory.push_back(s);
+  }
+}
+
+// NOTE: maxima are also updated at every event sub-sample from the forces already evaluated
+// there, so they are resolved to the integrator's steps, not only to the output interval.
+void FlightSequencer::track_extrema(double t, const PointData& p, double mass) {
+  Summary& m = result_.summary;
+  const double h = p.f.local.height_m;
+  auto update = [&](Extremum& e, double v) {
+    if (v > e.value) e = {v, t, h};
+  };
+  update(m.max_speed_m_s, p.v_rel_m_s.norm());
+  update(m.max_mach, p.f.mach);
+  update(m.max_dynamic_pressure_Pa, p.f.dynamic_pressure_Pa);
+  update(m.max_acceleration_g, p.f.force_pcpf_N.norm() / mass / kStandardGravity);
+}
+
+Sample FlightSequencer::make_sample(double t, const State& x) {
+  Sample s;
+  const PointData& p = points_.at(t, x);
+  const RelativeState rel = model_.to_relative(t, x);
+  s.time_s = t;
+  s.stage = model_.mode.stage;
+  s.r_icp_m = Vec3(x[0], x[1], x[2]);
+  s.v_icp_m_s = Vec3(x[3], x[4], x[5]);
+  s.r_pcpf_m = rel.r_pcpf_m;
+  s.v_rel_pcpf_m_s = rel.v_rel_pcpf_m_s;
+  s.mass_kg = x[6];
+  // NOTE: p's axes are ICP's off the rail, whose longitudes are not the Earth's: the geodetic
+  // position is that of the PCPF one.
+  const LocalVertical local = model_.geodesy().local_vertical(rel.r_pcpf_m);
+  const Geodetic g =
+      mission_.planet.is_flat() ? model_.geodesy().to_geodetic(rel.r_pcpf_m) : local.geodetic();
+  s.geodetic_latitude_rad = g.latitude_rad;
+  s.longitude_rad = g.longitude_rad;
+  s.height_m = g.height_m;
+  s.height_above_launch_m = g.height_m - launch_height_;
+  s.height_rate_m_s = p.height_rate_m_s;
+  const SphericalPosition sp = to_spherical(rel.r_pcpf_m);
+  s.radius_m = sp.radius_m;
+  s.geocentric_latitude_rad = sp.geocentric_latitude_rad;
+  const Vec3 v_lvlh =
+      mission_.planet.is_flat()
+          ? Vec3(rel.v_rel_pcpf_m_s.z(), rel.v_rel_pcpf_m_s.x(), rel.v_rel_pcpf_m_s.y())
+          : Vec3(C_lvlh_pcpf(sp.geocentric_latitude_rad, sp.longitude_rad) * rel.v_rel_pcpf_m_s);
+  s.speed_m_s = v_lvlh.norm();
+  s.azimuth_rad = std::atan2(v_lvlh.y(), v_lvlh.z());
+  s.flight_path_angle_rad = std::atan2(v_lvlh.x(), std::hypot(v_lvlh.y(), v_lvlh.z()));
+  Vec3 e, n, up;
+  model_.enu_axes(local, e, n, up);
+  s.v_rel_ned_m_s =
+      Vec3(rel.v_rel_pcpf_m_s.dot(n), rel.v_rel_pcpf_m_s.dot(e), -rel.v_rel_pcpf_m_s.dot(up));
+  s.airspeed_m_s = p.f.airspeed_m_s;
+  s.inertial_speed_m_s = s.v_icp_m_s.norm();
+  s.mach = p.f.mach;
+  s.dynamic_pressure_Pa = p.f.dynamic_pressure_Pa;
+  s.density_kg_m3 = p.f.air.density_kg_m3;
+  s.pressure_Pa = p.f.air.pressure_Pa;
+  s.temperature_K = p.f.air.temperature_K;
+  s.thrust_N = p.f.thrust_N;
+  s.drag_N = p.f.drag_N;
+  s.lift_N = p.f.lift_N;
+  s.acceleration_g = p.f.force_pcpf_N.norm() / x[6] / kStandardGravity;
+  if (mission_.planet.is_flat()) {
+    const Vec3 r0 = model_.geodesy().to_pcpf(launch_point_);
+    s.downrange_m = std::hypot(rel.r_pcpf_m.x() - r0.x(), rel.r_pcpf_m.y() - r0.y());
+  } else {
+    s.downrange_m = geodesic_from_launch(g).distance_m;
+  }
+  return s;
+}
+
+/// The geodesic from the launch point to g (latitude and longitude; an ellipsoidal planet).
+/// NOTE: events often come in pairs at one point (a burnout and its separation, apogee and a
+/// parachute's trigger), and the impact's is asked again for its bearing: the inverse problem,
+/// half of a sample's cost, is solved once per point.
+const FlightSequencer::GeodesicFromLaunch& FlightSequencer::geodesic_from_launch(
+    const Geodetic& g) {
+  if (!(g.latitude_rad == last_geodesic_.to.latitude_rad &&
+        g.longitude_rad == last_geodesic_.to.longitude_rad)) {
+    double azimuth_at_end_deg, azimuth_deg;
+    last_geodesic_.to = g;
+    geodesic_.Inverse(launch_point_.latitude_rad * kRadToDeg,
+                      launch_point_.longitude_rad * kRadToDeg, g.latitude_rad * kRadToDeg,
+                      g.longitude_rad * kRadToDeg, last_geodesic_.distance_m, azimuth_deg,
+                      azimuth_at_end_deg);
+    last_geodesic_.azimuth_rad = azimuth_deg * kDegToRad;
+  }
+  return last_geodesic_;
+}
+
+void FlightSequencer::finish(double t, const State& x) {
+  Summary& m = result_.summary;
+  if (m.termination.empty()) terminate("end time", t);
+  if (m.impact) {
+    if (mission_.planet.is_flat()) {
+      const Vec3 r0 = model_.geodesy().to_pcpf(launch_point_);
+      m.impact_bearing_rad =
+          std::atan2(m.impact->r_pcpf_m.x() - r0.x(), m.impact->r_pcpf_m.y() - r0.y());
+    } else {
+      m.impact_bearing_rad =
+          geodesic_from_launch({m.impact->geodetic_latitude_rad, m.impact->longitude_rad, 0.0})
+              .azimuth_rad;
+    }
+  } else if (!mission_.planet.is_flat() && mission_.planet.gm_m3_s2 > 0.0 &&
+             Vec3(x[0], x[1], x[2]).cross(Vec3(x[3], x[4], x[5])).norm() >
+                 1e-9 * Vec3(x[0], x[1], x[2]).norm() * Vec3(x[3], x[4], x[5]).norm()) {
+    // NOTE: a radial trajectory (a drop from rest over a non-rotating planet) has no orbit plane.
+    const OrbitalElements el = elements_from_state(Vec3(x[0], x[1], x[2]), Vec3(x[3], x[4], x[5]),
+                                                   mission_.planet.gm_m3_s2);
+    // NOTE: a flight that ends on its clock while still falling (a drop, a cannonball) has an
+    // osculating conic that dives into the planet; only a periapsis above the polar radius (or an
+    // insertion) makes it an orbit worth reporting.
+    const bool inserted = m.termination == "orbit insertion";
+    if (inserted || el.periapsis_radius_m > mission_.planet.polar_radius_m()) {
+      m.orbit = el;
+      m.orbit_periapsis_height_m = el.periapsis_radius_m - mission_.planet.equatorial_radius_m;
+      m.orbit_apoapsis_height_m = el.apoapsis_radius_m - mission_.planet.equatorial_radius_m;
+    }
+  }
+}
+
+}  // namespace ascent
