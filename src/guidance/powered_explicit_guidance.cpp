@@ -1,0 +1,223 @@
+#include "ascent/guidance/powered_explicit_guidance.hpp"
+
+#include "ascent/analytic/kepler.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace ascent {
+
+namespace {
+
+Vec3 gravity(const Vec3& r, double mu) {
+  const double rn = r.norm();
+  return -mu / (rn * rn * rn) * r;
+}
+
+// ∫₀^tb v_e uᵏ/(τ − u) du, k = 0…3: the moments of a constant-thrust stage's acceleration
+// a(u) = v_e/(τ − u) about its ignition, τ = m/ṁ. By the recurrence I_k = τ I_{k−1} − v_e tbᵏ/k
+// where it does not cancel, else by the series I_k = v_e tbᵏ Σ xⁿ⁺¹/(k+n+1), x = tb/τ ≤ 0.1.
+std::array<double, 4> stage_moments(double ve, double tau, double tb) {
+  std::array<double, 4> m{};
+  const double x = tb / tau;
+  if (x > 0.1) {
+    m[0] = -ve * std::log1p(-x);
+    double tbk = 1.0;
+    for (int k = 1; k < 4; ++k) {
+      tbk *= tb;
+      m[static_cast<std::size_t>(k)] = tau * m[static_cast<std::size_t>(k) - 1] - ve * tbk / k;
+    }
+    return m;
+  }
+  double tbk = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    double sum = 0.0, xn = x;
+    for (int n = 0; n < 24; ++n, xn *= x) sum += xn / (k + n + 1);
+    m[static_cast<std::size_t>(k)] = ve * tbk * sum;
+    tbk *= tb;
+  }
+  return m;
+}
+
+// The thrust integrals over the burn from now to cut-off (Brand, Brown & Higgins block 3):
+// L = ∫a, J = ∫a t, S = ∫∫a, Q = ∫∫a t, H = ∫a t², P = ∫∫a t², t from 0 (now) to t_go.
+struct ThrustIntegrals {
+  double L = 0.0, J = 0.0, S = 0.0, Q = 0.0, H = 0.0, P = 0.0, t_go = 0.0;
+  bool feasible = false;
+};
+
+// The stages' burn times that gain |v_go| (the last stage used cut short), and their integrals.
+ThrustIntegrals thrust_integrals(std::span<const GuidedStage> stages, double v_go) {
+  ThrustIntegrals out;
+  double gained = 0.0, m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0, ts = 0.0;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    const GuidedStage& st = stages[i];
+    const double ve = st.exhaust_velocity_m_s;
+    const double tau = ve * st.mass_kg / st.thrust_N;
+    const double full = -ve * std::log1p(-st.burn_time_s / tau);
+    double tb = st.burn_time_s;
+    const bool last = i + 1 == stages.size();
+    if (gained + full >= v_go) {
+      tb = -tau * std::expm1(-(v_go - gained) / ve);
+      out.feasible = true;
+    }
+    const std::array<double, 4> I = stage_moments(ve, tau, tb);
+    m0 += I[0];
+    m1 += I[1] + ts * I[0];
+    m2 += I[2] + 2.0 * ts * I[1] + ts * ts * I[0];
+    m3 += I[3] + 3.0 * ts * I[2] + 3.0 * ts * ts * I[1] + ts * ts * ts * I[0];
+    ts += tb;
+    gained += full;
+    if (out.feasible || last) break;
+  }
+  out.t_go = ts;
+  out.L = m0;
+  out.J = m1;
+  out.S = ts * m0 - m1;
+  out.Q = ts * m1 - m2;
+  out.H = m2;
+  out.P = ts * m2 - m3;
+  return out;
+}
+
+void require_stages(std::span<const GuidedStage> stages) {
+  if (stages.empty()) throw DomainError("guidance: no stage to burn");
+  if (stages.size() > kMaxGuidedStages)
+    throw DomainError("guidance: at most " + std::to_string(kMaxGuidedStages) + " stages");
+  for (const GuidedStage& s : stages) {
+    if (!(require_finite(s.thrust_N, "stage thrust") > 0.0 &&
+          require_finite(s.exhaust_velocity_m_s, "stage exhaust velocity") > 0.0 &&
+          require_finite(s.mass_kg, "stage mass") > 0.0 &&
+          require_finite(s.burn_time_s, "stage burn time") > 0.0))
+      throw DomainError("guidance: a stage needs thrust, exhaust velocity, mass and burn time > 0");
+    if (!(s.burn_time_s * s.thrust_N < s.exhaust_velocity_m_s * s.mass_kg))
+      throw DomainError("guidance: a stage's burn time exceeds its mass");
+  }
+}
+
+// The desired cut-off velocity at the cut-off position r_d (block 5).
+Vec3 desired_velocity(const CutoffTarget& target, const Vec3& n, const Vec3& r_d) {
+  const Vec3 ix = r_d.normalized(), iz = n.cross(ix);
+  const double g = target.flight_path_angle_rad;
+  return target.speed_m_s * (std::sin(g) * ix + std::cos(g) * iz);
+}
+
+}  // namespace
+
+Vec3 PegSolution::thrust_direction(double t_s) const {
+  return (lambda_icp + lambda_dot_icp_1_s * (t_s - t_lambda_s)).normalized();
+}
+
+PegSolution update_peg(const PegSettings& settings, const CutoffTarget& target,
+                       std::span<const GuidedStage> stages, double t, const Vec3& r, const Vec3& v,
+                       const PegSolution& previous) {
+  require_finite(t, "time");
+  require_finite(r, "position");
+  require_finite(v, "velocity");
+  require_stages(stages);
+  const double mu = settings.mu_m3_s2;
+  if (previous.started &&
+      (previous.holding || previous.cutoff_time_s() - t < settings.hold_time_s)) {
+    PegSolution held = previous;
+    held.holding = true;
+    held.iterations = 0;
+    return held;
+  }
+  const Vec3 n = require_finite(target.plane_normal_icp, "target plane normal").normalized();
+  PegSolution s = previous;
+  double t_go_before = 0.0;
+  if (!previous.started) {
+    // NOTE: the start: the gravity integrals of the coast arc over the burn's length (no thrust
+    // yet: r_thrust = v_thrust = 0 in block 4) and the cut-off where that arc ends. Starting
+    // instead from v_go = v_d − v (no gravity) made λ̇ t_λ some 4 rad, where the second-order
+    // turning corrections are meaningless, and the iteration drifted away (measured).
+    s.r_d_icp_m = target.radius_m * (r - r.dot(n) * n).normalized();
+    s.v_go_icp_m_s = desired_velocity(target, n, s.r_d_icp_m) - v;
+    s.r_bias_icp_m.setZero();
+    t_go_before = thrust_integrals(stages, s.v_go_icp_m_s.norm()).t_go;
+    Vec3 rc2, vc2;
+    propagate_kepler(r, v, mu, t_go_before, rc2, vc2);
+    s.r_grav_icp_m = rc2 - r - v * t_go_before;
+    Vec3 r_p = rc2 - rc2.dot(n) * n;
+    s.r_d_icp_m = target.radius_m * r_p.normalized();
+    s.v_go_icp_m_s = desired_velocity(target, n, s.r_d_icp_m) - vc2;
+  } else {
+    // Block 1: the velocity gained by thrust since the last update is taken off v_go (the
+    // change of v less gravity's, by the trapezoidal rule).
+    const double dt = t - previous.time_s;
+    s.v_go_icp_m_s = previous.v_go_icp_m_s - (v - previous.v_icp_m_s) +
+                     0.5 * dt * (gravity(previous.r_icp_m, mu) + gravity(r, mu));
+    t_go_before = previous.t_go_s - dt;
+  }
+  const int limit = previous.started ? settings.cycle_iterations : settings.start_iterations;
+  s.converged = false;
+  s.iterations = 0;
+  for (int k = 0; k < limit && !s.converged; ++k) {
+    ++s.iterations;
+    // Block 2–3: time-to-go and thrust integrals.
+    const ThrustIntegrals I = thrust_integrals(stages, s.v_go_icp_m_s.norm());
+    const double t_go = I.t_go;
+    // Block 4: the steering, λ along v_go, λ̇ from the position still to be gained.
+    if (t_go_before > 0.0) {
+      s.r_grav_icp_m *= (t_go / t_go_before) * (t_go / t_go_before);
+    }
+    const Vec3 lambda = s.v_go_icp_m_s.normalized();
+    Vec3 r_go = s.r_d_icp_m - (r + v * t_go + s.r_grav_icp_m) + s.r_bias_icp_m;
+    const Vec3 iz = n.cross(s.r_d_icp_m).normalized();  // downrange at cut-off
+    // NOTE: the downrange component is free: chosen so that λ·r_go = S, which makes λ̇ ⟂ λ.
+    const Vec3 r_go_xy = r_go - iz.dot(r_go) * iz;
+    r_go = r_go_xy + (I.S - lambda.dot(r_go_xy)) / lambda.dot(iz) * iz;
+    const double t_lambda = I.J / I.L;
+    const Vec3 lambda_dot = (r_go - I.S * lambda) / (I.Q - I.S * t_lambda);
+    // The turning of unit(λ + λ̇ (t − t_λ)) by φ(t) ≈ φ + φ̇ t from λ, to second order in φ:
+    // the thrust's velocity and position integrals, and the biases from the linear model's.
+    const double rate = lambda_dot.norm();
+    const double phi = std::atan(rate * t_lambda), phi_dot = -phi / t_lambda;
+    const Vec3 turn = rate > 0.0 ? Vec3(lambda_dot / rate) : Vec3::Zero();
+    const Vec3 v_thrust =
+        (I.L - 0.5 * I.L * phi * phi - I.J * phi * phi_dot - 0.5 * I.H * phi_dot * phi_dot) *
+            lambda -
+        (I.L * phi + I.J * phi_dot) * turn;
+    const Vec3 r_thrust =
+        (I.S - 0.5 * I.S * phi * phi - I.Q * phi * phi_dot - 0.5 * I.P * phi_dot * phi_dot) *
+            lambda -
+        (I.S * phi + I.Q * phi_dot) * turn;
+    const Vec3 v_bias = s.v_go_icp_m_s - v_thrust;
+    s.r_bias_icp_m = r_go - r_thrust;
+    // Block 4 (gravity): conic extrapolation from a state biased so that the coast arc's gravity
+    // integrals approximate those of the powered arc.
+    const Vec3 rc1 = r - 0.1 * r_thrust - (t_go / 30.0) * v_thrust;
+    const Vec3 vc1 = v + 1.2 / t_go * r_thrust - 0.1 * v_thrust;
+    Vec3 rc2, vc2;
+    propagate_kepler(rc1, vc1, mu, t_go, rc2, vc2);
+    const Vec3 v_grav = vc2 - vc1;
+    s.r_grav_icp_m = rc2 - rc1 - vc1 * t_go;
+    // Block 5: the desired cut-off state, in the target plane at the predicted position.
+    Vec3 r_p = r + v * t_go + s.r_grav_icp_m + r_thrust;
+    r_p -= r_p.dot(n) * n;
+    s.r_d_icp_m = target.radius_m * r_p.normalized();
+    s.v_go_icp_m_s = desired_velocity(target, n, s.r_d_icp_m) - v - v_grav + v_bias;
+
+    // NOTE: between two iterations of this update; the change from the previous update's t_go
+    // is the model's drift over the cycle (some 5 ms a cycle measured), not a lack of convergence.
+    s.converged = k > 0 && std::abs(t_go - t_go_before) < settings.tolerance_s;
+    t_go_before = t_go;
+    s.t_go_s = t_go;
+    s.lambda_icp = lambda;
+    s.lambda_dot_icp_1_s = lambda_dot;
+    s.t_lambda_s = t + t_lambda;
+    s.feasible = I.feasible;
+  }
+  if (!(s.t_go_s > 0.0 && s.lambda_icp.allFinite() && s.lambda_dot_icp_1_s.allFinite()))
+    s.converged = false;
+  s.started = true;
+  s.holding = false;
+  s.time_s = t;
+  s.r_icp_m = r;
+  s.v_icp_m_s = v;
+  return s;
+}
+
+}  // namespace ascent
