@@ -232,6 +232,25 @@ TEST(PoweredExplicitGuidance, ReportsAnInfeasibleBurn) {
   EXPECT_TRUE(s.lambda_icp.allFinite());
 }
 
+// Stopped after 2 iterations the start is reported unconverged; the default limit (100) converges
+// it (14 iterations measured) to |Δt_go| < 1 ms.
+TEST(PoweredExplicitGuidance, ReportsNonConvergence) {
+  const OrbitGoal goal = goal_of(300e3, 300e3, 51.6);
+  Vec3 r0, v0;
+  start_state(100e3, 2800.0, 20.0 * kDegToRad, goal.inclination_rad, 0.0, r0, v0);
+  const CutoffTarget target = cutoff_target(goal, r0, v0);
+  const GuidedStage stage{kUpper.thrust_N, kUpper.exhaust_velocity_m_s, kUpper.ignition_mass_kg,
+                          kUpper.burn_time_s};
+  PegSettings few;
+  few.start_iterations = 2;
+  const PegSolution cut_short = update_peg(few, target, std::span(&stage, 1), 0.0, r0, v0, {});
+  EXPECT_FALSE(cut_short.converged);
+  EXPECT_EQ(cut_short.iterations, 2);
+  const PegSolution full = update_peg({}, target, std::span(&stage, 1), 0.0, r0, v0, {});
+  EXPECT_TRUE(full.converged);
+  EXPECT_LT(full.iterations, PegSettings{}.start_iterations);
+}
+
 TEST(PoweredExplicitGuidance, RejectsBadInput) {
   const OrbitGoal goal = goal_of(300e3, 300e3, 51.6);
   Vec3 r0, v0;
