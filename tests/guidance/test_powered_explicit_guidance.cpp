@@ -187,6 +187,22 @@ OrbitGoal goal_of(double hp, double ha, double i_deg) {
   return g;
 }
 
+// The upper stage at its nominal start, aimed at a 300 km circular orbit at 51.6°.
+struct NominalStart {
+  OrbitGoal goal = goal_of(300e3, 300e3, 51.6);
+  Vec3 r0, v0;
+  CutoffTarget target;
+  GuidedStage stage{kUpper.thrust_N, kUpper.exhaust_velocity_m_s, kUpper.ignition_mass_kg,
+                    kUpper.burn_time_s};
+  NominalStart() {
+    start_state(100e3, 2800.0, 20.0 * kDegToRad, goal.inclination_rad, 0.0, r0, v0);
+    target = cutoff_target(goal, r0, v0);
+  }
+  PegSolution first_update(const PegSettings& settings) const {
+    return update_peg(settings, target, std::span(&stage, 1), 0.0, r0, v0, {});
+  }
+};
+
 }  // namespace
 
 TEST(PoweredExplicitGuidance, CircularOrbitFromDispersedStates) {
@@ -235,18 +251,13 @@ TEST(PoweredExplicitGuidance, ReportsAnInfeasibleBurn) {
 // Stopped after 2 iterations the start is reported unconverged; the default limit (100) converges
 // it (14 iterations measured) to |Δt_go| < 1 ms.
 TEST(PoweredExplicitGuidance, ReportsNonConvergence) {
-  const OrbitGoal goal = goal_of(300e3, 300e3, 51.6);
-  Vec3 r0, v0;
-  start_state(100e3, 2800.0, 20.0 * kDegToRad, goal.inclination_rad, 0.0, r0, v0);
-  const CutoffTarget target = cutoff_target(goal, r0, v0);
-  const GuidedStage stage{kUpper.thrust_N, kUpper.exhaust_velocity_m_s, kUpper.ignition_mass_kg,
-                          kUpper.burn_time_s};
+  const NominalStart n;
   PegSettings few;
   few.start_iterations = 2;
-  const PegSolution cut_short = update_peg(few, target, std::span(&stage, 1), 0.0, r0, v0, {});
+  const PegSolution cut_short = n.first_update(few);
   EXPECT_FALSE(cut_short.converged);
   EXPECT_EQ(cut_short.iterations, 2);
-  const PegSolution full = update_peg({}, target, std::span(&stage, 1), 0.0, r0, v0, {});
+  const PegSolution full = n.first_update({});
   EXPECT_TRUE(full.converged);
   EXPECT_LT(full.iterations, PegSettings{}.start_iterations);
 }
@@ -267,19 +278,14 @@ TEST(PoweredExplicitGuidance, RejectsBadInput) {
 // Within the hold time of the predicted cut-off an update changes nothing but the flag: the
 // command (λ, λ̇, t_λ) and the cut-off time are those of the last update before it.
 TEST(PoweredExplicitGuidance, HoldsTheCommandNearCutoff) {
-  const OrbitGoal goal = goal_of(300e3, 300e3, 51.6);
-  Vec3 r0, v0;
-  start_state(100e3, 2800.0, 20.0 * kDegToRad, goal.inclination_rad, 0.0, r0, v0);
-  const CutoffTarget target = cutoff_target(goal, r0, v0);
-  const GuidedStage stage{kUpper.thrust_N, kUpper.exhaust_velocity_m_s, kUpper.ignition_mass_kg,
-                          kUpper.burn_time_s};
+  const NominalStart n;
   PegSettings settings;
-  const PegSolution start = update_peg(settings, target, std::span(&stage, 1), 0.0, r0, v0, {});
+  const PegSolution start = n.first_update(settings);
   ASSERT_TRUE(start.converged);
   ASSERT_TRUE(start.feasible);
   const double t = start.cutoff_time_s() - 0.5 * settings.hold_time_s;
   const PegSolution held =
-      update_peg(settings, target, std::span(&stage, 1), t, 1.01 * r0, 1.1 * v0, start);
+      update_peg(settings, n.target, std::span(&n.stage, 1), t, 1.01 * n.r0, 1.1 * n.v0, start);
   EXPECT_TRUE(held.holding);
   EXPECT_EQ(held.cutoff_time_s(), start.cutoff_time_s());
   EXPECT_EQ(held.lambda_icp, start.lambda_icp);
