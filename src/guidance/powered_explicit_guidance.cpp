@@ -48,29 +48,65 @@ struct ThrustIntegrals {
   bool feasible = false;
 };
 
-// The stages' burn times that gain |v_go| (the last stage used cut short), and their integrals.
+// One phase of a stage's burn: constant thrust (a = v_e/(τ − t)) or, under an acceleration limit,
+// constant acceleration a; its length at most and the velocity it gains in all.
+struct BurnPhase {
+  bool constant_acceleration = false;
+  double ve = 0.0, tau = 0.0, acceleration = 0.0, duration = 0.0, gain = 0.0;
+  // The length that gains dv (≤ gain).
+  double duration_for(double dv) const {
+    return constant_acceleration ? dv / acceleration : -tau * std::expm1(-dv / ve);
+  }
+  std::array<double, 4> moments(double tb) const {
+    if (!constant_acceleration) return stage_moments(ve, tau, tb);
+    return {acceleration * tb, acceleration * tb * tb / 2.0, acceleration * tb * tb * tb / 3.0,
+            acceleration * tb * tb * tb * tb / 4.0};
+  }
+};
+
+// A stage as at most two phases: full thrust until F/m reaches the limit (at m = F/a_max), then
+// the limit held (ṁ = −a_max m/v_e) until the propellant of burn_time_s at full thrust is gone.
+int stage_phases(const GuidedStage& st, std::array<BurnPhase, 2>& out) {
+  const double ve = st.exhaust_velocity_m_s, F = st.thrust_N, m = st.mass_kg;
+  const double m_end = m - F / ve * st.burn_time_s;
+  const double a_max = st.max_acceleration_m_s2;
+  const double m_switch = std::isinf(a_max) ? 0.0 : F / a_max;
+  int n = 0;
+  if (m_switch < m) {
+    const double tb = m_switch > m_end ? (m - m_switch) * ve / F : st.burn_time_s;
+    const double tau = ve * m / F;
+    out[static_cast<std::size_t>(n++)] = {false, ve, tau, 0.0, tb, -ve * std::log1p(-tb / tau)};
+  }
+  if (m_switch > m_end) {
+    const double m_start = std::min(m, m_switch);
+    const double gain = ve * std::log(m_start / m_end);
+    out[static_cast<std::size_t>(n++)] = {true, ve, 0.0, a_max, gain / a_max, gain};
+  }
+  return n;
+}
+
+// The phases' burn times that gain |v_go| (the last one used cut short), and their integrals.
 ThrustIntegrals thrust_integrals(std::span<const GuidedStage> stages, double v_go) {
   ThrustIntegrals out;
   double gained = 0.0, m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0, ts = 0.0;
-  for (std::size_t i = 0; i < stages.size(); ++i) {
-    const GuidedStage& st = stages[i];
-    const double ve = st.exhaust_velocity_m_s;
-    const double tau = ve * st.mass_kg / st.thrust_N;
-    const double full = -ve * std::log1p(-st.burn_time_s / tau);
-    double tb = st.burn_time_s;
-    const bool last = i + 1 == stages.size();
-    if (gained + full >= v_go) {
-      tb = -tau * std::expm1(-(v_go - gained) / ve);
-      out.feasible = true;
+  std::array<BurnPhase, 2> phases;
+  for (std::size_t i = 0; i < stages.size() && !out.feasible; ++i) {
+    const int n = stage_phases(stages[i], phases);
+    for (int j = 0; j < n && !out.feasible; ++j) {
+      const BurnPhase& ph = phases[static_cast<std::size_t>(j)];
+      double tb = ph.duration;
+      if (gained + ph.gain >= v_go) {
+        tb = ph.duration_for(v_go - gained);
+        out.feasible = true;
+      }
+      const std::array<double, 4> I = ph.moments(tb);
+      m0 += I[0];
+      m1 += I[1] + ts * I[0];
+      m2 += I[2] + 2.0 * ts * I[1] + ts * ts * I[0];
+      m3 += I[3] + 3.0 * ts * I[2] + 3.0 * ts * ts * I[1] + ts * ts * ts * I[0];
+      ts += tb;
+      gained += ph.gain;
     }
-    const std::array<double, 4> I = stage_moments(ve, tau, tb);
-    m0 += I[0];
-    m1 += I[1] + ts * I[0];
-    m2 += I[2] + 2.0 * ts * I[1] + ts * ts * I[0];
-    m3 += I[3] + 3.0 * ts * I[2] + 3.0 * ts * ts * I[1] + ts * ts * ts * I[0];
-    ts += tb;
-    gained += full;
-    if (out.feasible || last) break;
   }
   out.t_go = ts;
   out.L = m0;
@@ -94,6 +130,8 @@ void require_stages(std::span<const GuidedStage> stages) {
       throw DomainError("guidance: a stage needs thrust, exhaust velocity, mass and burn time > 0");
     if (!(s.burn_time_s * s.thrust_N < s.exhaust_velocity_m_s * s.mass_kg))
       throw DomainError("guidance: a stage's burn time exceeds its mass");
+    if (!(s.max_acceleration_m_s2 > 0.0))
+      throw DomainError("guidance: a stage's acceleration limit must be > 0");
   }
 }
 

@@ -7,11 +7,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "ascent/analytic/kepler.hpp"
 #include "ascent/guidance/powered_explicit_guidance.hpp"
+#include "ascent/guidance/throttle.hpp"
 #include "fly.hpp"
 
 using namespace ascent;
@@ -24,20 +26,24 @@ constexpr double kRe = 6378137.0;       // m
 
 using State7 = std::array<double, 7>;  // r (m), v (m/s), m (kg), inertial
 
-// The vehicle's true flight: thrust F along the guidance command, mass flow F/c.
+// The vehicle's true flight: thrust k F along the guidance command, mass flow k F/c, the throttle
+// k from the acceleration limit (1 without one).
 struct UpperStageFlight {
-  double thrust, exhaust_velocity;
+  double thrust, exhaust_velocity, max_acceleration;
   const PegSolution* guidance;
   void operator()(const State7& s, State7& ds, double t) const {
     const Vec3 r(s[0], s[1], s[2]);
     const double rn = r.norm();
-    const Vec3 a = -kMu / (rn * rn * rn) * r + thrust / s[6] * guidance->thrust_direction(t);
-    ds = {s[3], s[4], s[5], a.x(), a.y(), a.z(), -thrust / exhaust_velocity};
+    const double F = thrust * acceleration_limit_throttle(thrust, s[6], 0.0,
+                                                          max_acceleration / kStandardGravity, 0.0);
+    const Vec3 a = -kMu / (rn * rn * rn) * r + F / s[6] * guidance->thrust_direction(t);
+    ds = {s[3], s[4], s[5], a.x(), a.y(), a.z(), -F / exhaust_velocity};
   }
 };
 
 struct TrueStage {
-  double thrust_N, exhaust_velocity_m_s, ignition_mass_kg, burn_time_s;
+  double thrust_N, exhaust_velocity_m_s, ignition_mass_kg, burn_time_s;  // at full thrust
+  double max_acceleration_m_s2 = std::numeric_limits<double>::infinity();
 };
 
 struct Insertion {
@@ -60,14 +66,23 @@ Insertion fly_guided(const std::vector<TrueStage>& stages, const CutoffTarget& t
   Insertion out;
   std::size_t k = 0;
   State7 x{r0.x(), r0.y(), r0.z(), v0.x(), v0.y(), v0.z(), stages[0].ignition_mass_kg};
-  double t = 0.0, t_burnout = stages[0].burn_time_s;
+  // NOTE: a stage under an acceleration limit burns longer than burn_time_s; the cases that fly
+  // one end at cut-off within it (asserted by reached_cutoff), so its burnout is not located.
+  const auto burnout_after = [](const TrueStage& s) {
+    return std::isinf(s.max_acceleration_m_s2) ? s.burn_time_s
+                                               : std::numeric_limits<double>::infinity();
+  };
+  double t = 0.0, t_burnout = burnout_after(stages[0]);
   std::array<GuidedStage, kMaxGuidedStages> guided{};
   const auto update = [&](const PegSolution& previous) {
     std::size_t n = 0;
     for (std::size_t j = k; j < stages.size(); ++j, ++n) {
       const TrueStage& s = stages[j];
+      // NOTE: the propellant left as seconds at full thrust: t_burnout − t without a limit.
+      const double left =
+          s.burn_time_s - (s.ignition_mass_kg - x[6]) * s.exhaust_velocity_m_s / s.thrust_N;
       guided[n] = {s.thrust_N, s.exhaust_velocity_m_s, j == k ? x[6] : s.ignition_mass_kg,
-                   j == k ? t_burnout - t : s.burn_time_s};
+                   j == k ? left : s.burn_time_s, s.max_acceleration_m_s2};
     }
     return update_peg(settings, target, std::span<const GuidedStage>(guided.data(), n), t,
                       Vec3(x[0], x[1], x[2]), Vec3(x[3], x[4], x[5]), previous);
@@ -77,7 +92,8 @@ Insertion fly_guided(const std::vector<TrueStage>& stages, const CutoffTarget& t
   for (int cycles = 0; cycles < 10000; ++cycles) {
     const double t_cut = g.cutoff_time_s();
     const double t_end = std::min({t + kCycle, t_burnout, t_cut});
-    UpperStageFlight f{stages[k].thrust_N, stages[k].exhaust_velocity_m_s, &g};
+    UpperStageFlight f{stages[k].thrust_N, stages[k].exhaust_velocity_m_s,
+                       stages[k].max_acceleration_m_s2, &g};
     x = fly<7>(f, x, t, t_end, kTolerance);
     t = t_end;
     if (t_end == t_cut) {
@@ -87,7 +103,7 @@ Insertion fly_guided(const std::vector<TrueStage>& stages, const CutoffTarget& t
     if (t_end == t_burnout) {
       if (++k == stages.size()) break;
       x[6] = stages[k].ignition_mass_kg;
-      t_burnout = t + stages[k].burn_time_s;
+      t_burnout = t + burnout_after(stages[k]);
     }
     g = update(g);
     if (!g.converged && !g.holding) ++out.unconverged_updates;
@@ -213,27 +229,48 @@ TEST(PoweredExplicitGuidance, EllipticalOrbitFromDispersedStates) {
   dispersed_insertions(goal_of(200e3, 1000e3, 51.6), "200 x 1000 km, 51.6 deg");
 }
 
-// Two guided stages: the first burns out under guidance, the second (jettisoned to 12 t) is cut
-// off by it. Bounds: the issue's.
-TEST(PoweredExplicitGuidance, TwoStages) {
+// Flies `stages` from the nominal start turned 0.2° out of the plane to a 300 km circular orbit at
+// 51.6°, and checks it against the bounds (100 m in both apsis heights, 0.001° in
+// inclination, every update converged).
+namespace {
+
+Insertion expect_300_km_insertion(const std::vector<TrueStage>& stages, const char* name) {
   const OrbitGoal goal = goal_of(300e3, 300e3, 51.6);
   Vec3 r0, v0;
   start_state(100e3, 2800.0, 20.0 * kDegToRad, goal.inclination_rad, 0.2 * kDegToRad, r0, v0);
-  const std::vector<TrueStage> stages{{400e3, 3300.0, 40e3, 120.0}, {100e3, 3450.0, 12e3, 300.0}};
-  const CutoffTarget target = cutoff_target(goal, r0, v0);
-  const Insertion ins = fly_guided(stages, target, r0, v0);
-  ASSERT_TRUE(ins.converged_at_start);
-  ASSERT_TRUE(ins.reached_cutoff);
-  EXPECT_EQ(ins.stages_used, 2);
+  const Insertion ins = fly_guided(stages, cutoff_target(goal, r0, v0), r0, v0);
+  EXPECT_TRUE(ins.converged_at_start);
+  EXPECT_TRUE(ins.reached_cutoff);
   EXPECT_EQ(ins.unconverged_updates, 0);
   const Errors e = orbit_errors(ins, goal);
   EXPECT_LT(e.periapsis_m, 100.0);
   EXPECT_LT(e.apoapsis_m, 100.0);
   EXPECT_LT(e.inclination_deg, 1e-3);
   std::printf(
-      "[ guidance ] two stages: periapsis %.3g m, apoapsis %.3g m, inclination %.3g deg, "
-      "cut-off at %.1f s\n",
-      e.periapsis_m, e.apoapsis_m, e.inclination_deg, ins.cutoff_time_s);
+      "[ guidance ] %s: periapsis %.3g m, apoapsis %.3g m, inclination %.3g deg, cut-off at "
+      "%.1f s\n",
+      name, e.periapsis_m, e.apoapsis_m, e.inclination_deg, ins.cutoff_time_s);
+  return ins;
+}
+
+}  // namespace
+
+// Two guided stages: the first burns out under guidance, the second (jettisoned to 12 t) is cut
+// off by it.
+TEST(PoweredExplicitGuidance, TwoStages) {
+  const Insertion ins = expect_300_km_insertion(
+      {{400e3, 3300.0, 40e3, 120.0}, {100e3, 3450.0, 12e3, 300.0}}, "two stages");
+  EXPECT_EQ(ins.stages_used, 2);
+}
+
+// The upper stage throttled to 3 g₀ by the acceleration limit (from 223 s, 65 s before cut-off;
+// full thrust would reach 7.6 g₀ at burnout), guidance told the limit: the constant-acceleration
+// phase's thrust integrals. (Told nothing, guidance cut off 2.3 s early, 332 km short in
+// periapsis: measured.)
+TEST(PoweredExplicitGuidance, AccelerationLimitedStage) {
+  TrueStage stage = kUpper;
+  stage.max_acceleration_m_s2 = 3.0 * kStandardGravity;
+  expect_300_km_insertion({stage}, "3 g0 limit");
 }
 
 // Too little propellant: the solution says so (not feasible), and the updates are still finite.

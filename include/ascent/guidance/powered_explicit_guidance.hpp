@@ -13,24 +13,25 @@
 // J. Astronaut. Sci. 27(1) (1979) 1–38 (the terminal phase: the command held in the last
 // seconds). Equations and notation: docs/guidance.md.
 //
-// Model: vacuum, central (inverse-square) gravity, constant thrust and exhaust velocity per stage,
-// the stages burning back to back with no coast. Each update solves for the direction λ (of the
-// velocity to be gained), its rate λ̇ ⟂ λ and the time-to-go t_go such that the cut-off state has
-// the target's radius, speed, flight-path angle and plane (the downrange position is free); the
-// command until the next update is unit(λ + λ̇ (t − t_λ)). It is a fixed-point iteration: at the
-// first update it is iterated to |Δt_go| below the tolerance (or reported unconverged); later
-// updates iterate from the previous solution. Within hold_time_s of the predicted cut-off the
-// solution is frozen (λ, λ̇, t_λ and the cut-off time), as the Shuttle's guidance does, since
-// t_go → 0 makes λ̇'s solve singular.
-// Contract (tests/guidance/test_powered_explicit_guidance.cpp): from 200 dispersed upper-stage
-// states (±3 % in speed, mass and thrust, ±5 km in height, ±1° in flight-path angle, ±0.5° in
-// heading) flown with a 1 s cycle in the model above, the cut-off orbit is within 100 m of the
-// target in both apsis heights and 0.001° in inclination (measured: under 1 m and 1e-8°,
-// docs/guidance.md). Outside the model (drag, J2, a thrust the stages do not state) the closed
-// loop corrects what it can; no bound is claimed there.
-// Per-update cost: no allocation; at most kMaxGuidedStages stages.
+// Model: vacuum, central (inverse-square) gravity, constant thrust and exhaust velocity per stage
+// (or, under an acceleration limit, constant thrust then constant acceleration: the Shuttle's
+// constant-acceleration mode), the stages burning back to back with no coast. Each update solves
+// for the direction λ (of the velocity to be gained), its rate λ̇ ⟂ λ and the time-to-go t_go such
+// that the cut-off state has the target's radius, speed, flight-path angle and plane (the downrange
+// position is free); the command until the next update is unit(λ + λ̇ (t − t_λ)). It is a
+// fixed-point iteration: at the first update it is iterated to |Δt_go| below the tolerance (or
+// reported unconverged); later updates iterate from the previous solution. Within hold_time_s of
+// the predicted cut-off the solution is frozen (λ, λ̇, t_λ and the cut-off time), as the Shuttle's
+// guidance does, since t_go → 0 makes λ̇'s solve singular. Contract
+// (tests/guidance/test_powered_explicit_guidance.cpp): from 200 dispersed upper-stage states (±3 %
+// in speed, mass and thrust, ±5 km in height, ±1° in flight-path angle, ±0.5° in heading) flown
+// with a 1 s cycle in the model above, the cut-off orbit is within 100 m of the target in both
+// apsis heights and 0.001° in inclination (measured: under 1 m and 1e-8°, docs/guidance.md).
+// Outside the model (drag, J2, a thrust the stages do not state) the closed loop corrects what it
+// can; no bound is claimed there. Per-update cost: no allocation; at most kMaxGuidedStages stages.
 #pragma once
 
+#include <limits>
 #include <span>
 
 #include "ascent/guidance/orbit_target.hpp"
@@ -40,12 +41,16 @@ namespace ascent {
 
 inline constexpr std::size_t kMaxGuidedStages = 6;
 
-/// A stage still to burn under guidance: constant thrust and exhaust velocity.
+/// A stage still to burn under guidance: constant full thrust and exhaust velocity, and
+/// optionally an acceleration limit (throttle.hpp's acceleration_limit_throttle, k_min = 0): full
+/// thrust until F/m reaches it, then the acceleration held at it.
 struct GuidedStage {
   double thrust_N = 0.0;
   double exhaust_velocity_m_s = 0.0;  ///< Isp g₀
   double mass_kg = 0.0;               ///< now (the burning stage) or at its ignition (later ones)
-  double burn_time_s = 0.0;           ///< left (the burning stage) or in all (later ones)
+  /// The propellant left (the burning stage) or in all (later ones), as seconds at full thrust.
+  double burn_time_s = 0.0;
+  double max_acceleration_m_s2 = std::numeric_limits<double>::infinity();
 };
 
 struct PegSettings {
