@@ -229,13 +229,13 @@ TEST(PoweredExplicitGuidance, EllipticalOrbitFromDispersedStates) {
   dispersed_insertions(goal_of(200e3, 1000e3, 51.6), "200 x 1000 km, 51.6 deg");
 }
 
-// Flies `stages` from the nominal start turned 0.2° out of the plane to a 300 km circular orbit at
-// 51.6°, and checks it against the bounds (100 m in both apsis heights, 0.001° in
-// inclination, every update converged).
 namespace {
 
-Insertion expect_300_km_insertion(const std::vector<TrueStage>& stages, const char* name) {
-  const OrbitGoal goal = goal_of(300e3, 300e3, 51.6);
+// Flies `stages` from the nominal start turned 0.2° out of the plane to `goal` (51.6°), and checks
+// it against the bounds (100 m in both apsis heights, 0.001° in inclination, every update
+// converged).
+Insertion expect_insertion(const std::vector<TrueStage>& stages, const OrbitGoal& goal,
+                           const char* name) {
   Vec3 r0, v0;
   start_state(100e3, 2800.0, 20.0 * kDegToRad, goal.inclination_rad, 0.2 * kDegToRad, r0, v0);
   const Insertion ins = fly_guided(stages, cutoff_target(goal, r0, v0), r0, v0);
@@ -258,8 +258,9 @@ Insertion expect_300_km_insertion(const std::vector<TrueStage>& stages, const ch
 // Two guided stages: the first burns out under guidance, the second (jettisoned to 12 t) is cut
 // off by it.
 TEST(PoweredExplicitGuidance, TwoStages) {
-  const Insertion ins = expect_300_km_insertion(
-      {{400e3, 3300.0, 40e3, 120.0}, {100e3, 3450.0, 12e3, 300.0}}, "two stages");
+  const Insertion ins =
+      expect_insertion({{400e3, 3300.0, 40e3, 120.0}, {100e3, 3450.0, 12e3, 300.0}},
+                       goal_of(300e3, 300e3, 51.6), "two stages");
   EXPECT_EQ(ins.stages_used, 2);
 }
 
@@ -270,7 +271,14 @@ TEST(PoweredExplicitGuidance, TwoStages) {
 TEST(PoweredExplicitGuidance, AccelerationLimitedStage) {
   TrueStage stage = kUpper;
   stage.max_acceleration_m_s2 = 3.0 * kStandardGravity;
-  expect_300_km_insertion({stage}, "3 g0 limit");
+  expect_insertion({stage}, goal_of(300e3, 300e3, 51.6), "3 g0 limit");
+}
+
+// Cut-off away from periapsis: at 250 km on the way up a 200 × 1000 km orbit.
+TEST(PoweredExplicitGuidance, CutoffAwayFromPeriapsis) {
+  OrbitGoal goal = goal_of(200e3, 1000e3, 51.6);
+  goal.cutoff_height_m = 250e3;
+  expect_insertion({kUpper}, goal, "200 x 1000 km cut off at 250 km");
 }
 
 // Too little propellant: the solution says so (not feasible), and the updates are still finite.
