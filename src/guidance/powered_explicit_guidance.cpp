@@ -1,11 +1,11 @@
 #include "ascent/guidance/powered_explicit_guidance.hpp"
 
-#include "ascent/analytic/kepler.hpp"
-
 #include <array>
 #include <cmath>
 #include <limits>
 #include <string>
+
+#include "ascent/analytic/kepler.hpp"
 
 namespace ascent {
 
@@ -41,7 +41,7 @@ std::array<double, 4> stage_moments(double ve, double tau, double tb) {
   return m;
 }
 
-// The thrust integrals over the burn from now to cut-off (Brand, Brown & Higgins block 3):
+// The thrust integrals over the burn from now to cut-off (step 3 of docs/guidance.md):
 // L = ∫a, J = ∫a t, S = ∫∫a, Q = ∫∫a t, H = ∫a t², P = ∫∫a t², t from 0 (now) to t_go.
 struct ThrustIntegrals {
   double L = 0.0, J = 0.0, S = 0.0, Q = 0.0, H = 0.0, P = 0.0, t_go = 0.0;
@@ -135,7 +135,7 @@ void require_stages(std::span<const GuidedStage> stages) {
   }
 }
 
-// The desired cut-off velocity at the cut-off position r_d (block 5).
+// The desired cut-off velocity at the cut-off position r_d (step 7).
 Vec3 desired_velocity(const CutoffTarget& target, const Vec3& n, const Vec3& r_d) {
   const Vec3 ix = r_d.normalized(), iz = n.cross(ix);
   const double g = target.flight_path_angle_rad;
@@ -168,7 +168,7 @@ PegSolution update_peg(const PegSettings& settings, const CutoffTarget& target,
   double t_go_before = 0.0;
   if (!previous.started) {
     // NOTE: the start: the gravity integrals of the coast arc over the burn's length (no thrust
-    // yet: r_thrust = v_thrust = 0 in block 4) and the cut-off where that arc ends. Starting
+    // yet: r_thrust = v_thrust = 0 in step 6) and the cut-off where that arc ends. Starting
     // instead from v_go = v_d − v (no gravity) made λ̇ t_λ some 4 rad, where the second-order
     // turning corrections are meaningless, and the iteration drifted away (measured).
     s.r_d_icp_m = target.radius_m * (r - r.dot(n) * n).normalized();
@@ -182,8 +182,8 @@ PegSolution update_peg(const PegSettings& settings, const CutoffTarget& target,
     s.r_d_icp_m = target.radius_m * r_p.normalized();
     s.v_go_icp_m_s = desired_velocity(target, n, s.r_d_icp_m) - vc2;
   } else {
-    // Block 1: the velocity gained by thrust since the last update is taken off v_go (the
-    // change of v less gravity's, by the trapezoidal rule).
+    // Step 1 (the steps of docs/guidance.md): the velocity gained by thrust since the last
+    // update is taken off v_go (the change of v less gravity's, by the trapezoidal rule).
     const double dt = t - previous.time_s;
     s.v_go_icp_m_s = previous.v_go_icp_m_s - (v - previous.v_icp_m_s) +
                      0.5 * dt * (gravity(previous.r_icp_m, mu) + gravity(r, mu));
@@ -194,22 +194,27 @@ PegSolution update_peg(const PegSettings& settings, const CutoffTarget& target,
   s.iterations = 0;
   for (int k = 0; k < limit && !s.converged; ++k) {
     ++s.iterations;
-    // Block 2–3: time-to-go and thrust integrals.
+    // Steps 2–3: time-to-go and thrust integrals.
     const ThrustIntegrals I = thrust_integrals(stages, s.v_go_icp_m_s.norm());
     const double t_go = I.t_go;
-    // Block 4: the steering, λ along v_go, λ̇ from the position still to be gained.
+    // Step 4: the steering, λ along v_go, λ̇ from the position still to be gained.
     if (t_go_before > 0.0) {
       s.r_grav_icp_m *= (t_go / t_go_before) * (t_go / t_go_before);
     }
     const Vec3 lambda = s.v_go_icp_m_s.normalized();
     Vec3 r_go = s.r_d_icp_m - (r + v * t_go + s.r_grav_icp_m) + s.r_bias_icp_m;
     const Vec3 iz = n.cross(s.r_d_icp_m).normalized();  // downrange at cut-off
-    // NOTE: the downrange component is free: chosen so that λ·r_go = S, which makes λ̇ ⟂ λ.
-    const Vec3 r_go_xy = r_go - iz.dot(r_go) * iz;
-    r_go = r_go_xy + (I.S - lambda.dot(r_go_xy)) / lambda.dot(iz) * iz;
+    // NOTE: the downrange component is free: chosen so that λ·r_go = S, which makes λ̇ ⟂ λ;
+    // kept where λ is within 0.06° of normal to downrange (thrust up or out of plane), where the
+    // choice is singular.
+    const double lambda_downrange = lambda.dot(iz);
+    if (std::abs(lambda_downrange) > 1e-3) {
+      const Vec3 r_go_xy = r_go - iz.dot(r_go) * iz;
+      r_go = r_go_xy + (I.S - lambda.dot(r_go_xy)) / lambda_downrange * iz;
+    }
     const double t_lambda = I.J / I.L;
     const Vec3 lambda_dot = (r_go - I.S * lambda) / (I.Q - I.S * t_lambda);
-    // The turning of unit(λ + λ̇ (t − t_λ)) by φ(t) ≈ φ + φ̇ t from λ, to second order in φ:
+    // Step 5: the turning of unit(λ + λ̇ (t − t_λ)) by φ(t) ≈ φ + φ̇ t from λ, to second order in φ:
     // the thrust's velocity and position integrals, and the biases from the linear model's.
     const double rate = lambda_dot.norm();
     const double phi = std::atan(rate * t_lambda), phi_dot = -phi / t_lambda;
@@ -224,7 +229,7 @@ PegSolution update_peg(const PegSettings& settings, const CutoffTarget& target,
         (I.S * phi + I.Q * phi_dot) * turn;
     const Vec3 v_bias = s.v_go_icp_m_s - v_thrust;
     s.r_bias_icp_m = r_go - r_thrust;
-    // Block 4 (gravity): conic extrapolation from a state biased so that the coast arc's gravity
+    // Step 6: gravity by conic extrapolation from a state biased so that the coast arc's gravity
     // integrals approximate those of the powered arc.
     const Vec3 rc1 = r - 0.1 * r_thrust - (t_go / 30.0) * v_thrust;
     const Vec3 vc1 = v + 1.2 / t_go * r_thrust - 0.1 * v_thrust;
@@ -232,7 +237,7 @@ PegSolution update_peg(const PegSettings& settings, const CutoffTarget& target,
     propagate_kepler(rc1, vc1, mu, t_go, rc2, vc2);
     const Vec3 v_grav = vc2 - vc1;
     s.r_grav_icp_m = rc2 - rc1 - vc1 * t_go;
-    // Block 5: the desired cut-off state, in the target plane at the predicted position.
+    // Step 7: the desired cut-off state, in the target plane at the predicted position.
     Vec3 r_p = r + v * t_go + s.r_grav_icp_m + r_thrust;
     r_p -= r_p.dot(n) * n;
     s.r_d_icp_m = target.radius_m * r_p.normalized();
