@@ -24,20 +24,21 @@ namespace {
 constexpr double kMu = 3.986004418e14;  // WGS 84, m³/s²
 constexpr double kRe = 6378137.0;       // m
 
-using State7 = std::array<double, 7>;  // r (m), v (m/s), m (kg), inertial
+// r (m), v (m/s), m (kg), inertial; the thrust's velocity ∫ F/m dt (m/s), an accelerometer's.
+using State8 = std::array<double, 8>;
 
 // The vehicle's true flight: thrust k F along the guidance command, mass flow k F/c, the throttle
 // k from the acceleration limit (1 without one).
 struct UpperStageFlight {
   double thrust, exhaust_velocity, max_acceleration;
   const PegSolution* guidance;
-  void operator()(const State7& s, State7& ds, double t) const {
+  void operator()(const State8& s, State8& ds, double t) const {
     const Vec3 r(s[0], s[1], s[2]);
     const double rn = r.norm();
     const double F = thrust * acceleration_limit_throttle(thrust, s[6], 0.0,
                                                           max_acceleration / kStandardGravity, 0.0);
     const Vec3 a = -kMu / (rn * rn * rn) * r + F / s[6] * guidance->thrust_direction(t);
-    ds = {s[3], s[4], s[5], a.x(), a.y(), a.z(), -F / exhaust_velocity};
+    ds = {s[3], s[4], s[5], a.x(), a.y(), a.z(), -F / exhaust_velocity, F / s[6]};
   }
 };
 
@@ -57,15 +58,19 @@ struct Insertion {
 
 // Flies the stages back to back from (r0, v0) at t = 0 with a 1 s guidance cycle; the stepper
 // lands on every guidance time, every burnout and on the cut-off time t + t_go (held in the last
-// seconds), where the flight ends.
+// seconds), where the flight ends. Guidance is told the stages' true thrust and mass unless
+// `believed` is given (one stage, no limit): then it is told that stage's nominal figures and its
+// τ = m/ṁ from the thrust's velocity sensed over the last cycle, exact for constant thrust:
+// Δv = c ln(τ_prev/(τ_prev − Δt)), so τ_now = Δt / expm1(Δv/c).
 Insertion fly_guided(const std::vector<TrueStage>& stages, const CutoffTarget& target,
-                     const Vec3& r0, const Vec3& v0) {
+                     const Vec3& r0, const Vec3& v0, const TrueStage* believed = nullptr) {
   constexpr double kCycle = 1.0, kTolerance = 1e-11;
   PegSettings settings;
   settings.mu_m3_s2 = kMu;
   Insertion out;
   std::size_t k = 0;
-  State7 x{r0.x(), r0.y(), r0.z(), v0.x(), v0.y(), v0.z(), stages[0].ignition_mass_kg};
+  State8 x{r0.x(), r0.y(), r0.z(), v0.x(), v0.y(), v0.z(), stages[0].ignition_mass_kg, 0.0};
+  double t_sensed = 0.0, v_sensed = 0.0;  // at the last update
   // NOTE: a stage under an acceleration limit burns longer than burn_time_s; the cases that fly
   // one end at cut-off within it (asserted by reached_cutoff), so its burnout is not located.
   const auto burnout_after = [](const TrueStage& s) {
@@ -84,6 +89,15 @@ Insertion fly_guided(const std::vector<TrueStage>& stages, const CutoffTarget& t
       guided[n] = {s.thrust_N, s.exhaust_velocity_m_s, j == k ? x[6] : s.ignition_mass_kg,
                    j == k ? left : s.burn_time_s, s.max_acceleration_m_s2};
     }
+    if (believed) {
+      const double c = believed->exhaust_velocity_m_s, mdot = believed->thrust_N / c;
+      const double m = believed->ignition_mass_kg - mdot * t;
+      const double tau =
+          t > t_sensed ? (t - t_sensed) / std::expm1((x[7] - v_sensed) / c) : m / mdot;
+      guided[0] = {c * m / tau, c, m, believed->burn_time_s - t};
+      t_sensed = t;
+      v_sensed = x[7];
+    }
     return update_peg(settings, target, std::span<const GuidedStage>(guided.data(), n), t,
                       Vec3(x[0], x[1], x[2]), Vec3(x[3], x[4], x[5]), previous);
   };
@@ -94,7 +108,7 @@ Insertion fly_guided(const std::vector<TrueStage>& stages, const CutoffTarget& t
     const double t_end = std::min({t + kCycle, t_burnout, t_cut});
     UpperStageFlight f{stages[k].thrust_N, stages[k].exhaust_velocity_m_s,
                        stages[k].max_acceleration_m_s2, &g};
-    x = fly<7>(f, x, t, t_end, kTolerance);
+    x = fly<8>(f, x, t, t_end, kTolerance);
     t = t_end;
     if (t_end == t_cut) {
       out.reached_cutoff = true;
@@ -148,7 +162,7 @@ const TrueStage kUpper{300e3, 345.0 * kStandardGravity, 30e3,
 // 200 start states (100 per orbit), each of speed, mass and thrust ±3 %, height ±5 km,
 // flight-path angle ±1°, heading ±0.5° out of the target plane, uniform, from a fixed generator.
 // Bounds: the issue's, 100 m in both apsis heights and 0.001° in inclination, every case.
-void dispersed_insertions(const OrbitGoal& goal, const char* name) {
+void dispersed_insertions(const OrbitGoal& goal, const char* name, bool sensed = false) {
   std::mt19937_64 gen(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Errors worst;
@@ -163,7 +177,7 @@ void dispersed_insertions(const OrbitGoal& goal, const char* name) {
     stage.thrust_N *= thrust_factor;
     stage.burn_time_s /= thrust_factor;  // the same propellant
     const CutoffTarget target = cutoff_target(goal, r0, v0);
-    const Insertion ins = fly_guided({stage}, target, r0, v0);
+    const Insertion ins = fly_guided({stage}, target, r0, v0, sensed ? &kUpper : nullptr);
     ASSERT_TRUE(ins.converged_at_start) << name << " case " << c;
     ASSERT_TRUE(ins.reached_cutoff) << name << " case " << c;
     EXPECT_EQ(ins.unconverged_updates, 0) << name << " case " << c;
@@ -223,6 +237,12 @@ struct NominalStart {
 
 TEST(PoweredExplicitGuidance, CircularOrbitFromDispersedStates) {
   dispersed_insertions(goal_of(300e3, 300e3, 51.6), "300 km circular, 51.6 deg");
+}
+
+// The same dispersed vehicles, guidance told only the nominal stage and the velocity its thrust
+// gives (an accelerometer's): the closed loop absorbs the ±3 % in thrust and mass.
+TEST(PoweredExplicitGuidance, CircularOrbitWithThrustSensed) {
+  dispersed_insertions(goal_of(300e3, 300e3, 51.6), "300 km circular, thrust sensed", true);
 }
 
 TEST(PoweredExplicitGuidance, EllipticalOrbitFromDispersedStates) {
