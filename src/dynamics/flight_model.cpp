@@ -36,6 +36,18 @@ FlightModel::FlightModel(const MissionSettings& mission)
   }
   if (mission_.formulation == Formulation::flight_path && mission_.planet.is_flat())
     throw DomainError("the flight-path formulation needs a round planet");
+  // NOTE: a guided command is inertial: its forces are valid only in the axes the Cartesian
+  // right-hand side builds them in (ICP).
+  for (const SteeringPhase& phase : mission_.steering.phases) {
+    const bool inertial = phase.mode == SteeringMode::guided ||
+                          (phase.mode == SteeringMode::tangent && phase.in_target_plane);
+    if (inertial && mission_.formulation == Formulation::flight_path)
+      throw DomainError("guided and target-plane steering need the Cartesian formulation");
+    if (inertial && !mission_.guidance.has_target)
+      throw DomainError("guided and target-plane steering need a [guidance] target orbit");
+    if (inertial && mission_.planet.is_flat())
+      throw DomainError("guided and target-plane steering need a round planet");
+  }
 }
 
 Vec3 FlightModel::radial_up(const Vec3& r) const {
@@ -93,9 +105,19 @@ Vec3 FlightModel::thrust_direction(double t, const Vec3& r, const Vec3& v_rel,
     // Seed eq. 13: f_T,srv = f_T (cos ε cos μ, sin μ, −cos μ sin ε).
     return std::cos(eps) * std::cos(mu) * x + std::sin(mu) * y - std::cos(mu) * std::sin(eps) * z;
   }
+  // NOTE: off the rail r and v are in ICP axes here (see forces()), which the inertial commands
+  // are given in.
+  if (phase.mode == SteeringMode::guided) return mode.guidance.thrust_direction(t);
+  TangentSteeringLaw law = phase.tangent;
+  law.t0_s = mode.steering_phase_start_s;  // τ: the time since the phase began
+  if (phase.mode == SteeringMode::tangent && phase.in_target_plane)
+    return tangent_thrust_direction(law, t,
+                                    steering_axes_from_plane(r, mode.target_plane_normal_icp));
   Vec3 e, n, up;
   enu_axes(g, e, n, up);
-  const double th = phase.elevation_rad(t), psi = phase.azimuth_rad(t);
+  const double th = phase.mode == SteeringMode::tangent ? tangent_elevation_rad(law, t)
+                                                        : phase.elevation_rad(t),
+               psi = phase.azimuth_rad(t);
   return std::sin(th) * up + std::cos(th) * (std::sin(psi) * e + std::cos(psi) * n);
 }
 

@@ -37,11 +37,11 @@ Vec3 tangent_thrust_direction(const TangentSteeringLaw& law, double t_s,
   return (num / h) * axes.up + (den / h) * axes.downrange;
 }
 
-FlatState linear_tangent_state(double a, double g, double p0, double c, double t) {
+LinearTangentState linear_tangent_state(double a, double g, double p0, double c, double t) {
   const double p = p0 - c * t;
   const double s0 = std::sqrt(1.0 + p0 * p0), s = std::sqrt(1.0 + p * p);
   const double ash = std::asinh(p0) - std::asinh(p);
-  FlatState st;
+  LinearTangentState st;
   st.u_m_s = a / c * ash;
   st.v_m_s = a / c * (s0 - s) - g * t;
   st.x_m = a / (c * c) * (s0 - s - p * ash);
@@ -61,7 +61,7 @@ double height_reached(const LinearTangentProblem& pb, double pf, LinearTangentSo
   const double p0 = 2.0 * k * m / (1.0 - k * k) - pf;
   const double T = pb.horizontal_speed_m_s * (p0 - pf) / (a * (std::asinh(p0) - std::asinh(pf)));
   const double c = (p0 - pf) / T;
-  const FlatState end = linear_tangent_state(a, pb.gravity_m_s2, p0, c, T);
+  const LinearTangentState end = linear_tangent_state(a, pb.gravity_m_s2, p0, c, T);
   out = {T, p0, pf, c, end.x_m};
   return end.y_m;
 }

@@ -1199,11 +1199,13 @@ Trigger read_trigger(Table& parent, std::string_view key, const VehicleSettings&
                               {{"liftoff", TriggerKind::liftoff},
                                {"rail_exit", TriggerKind::rail_exit},
                                {"apogee", TriggerKind::apogee},
+                               {"ignition", TriggerKind::ignition},
                                {"burnout", TriggerKind::burnout},
                                {"stage_separation", TriggerKind::stage_separation}},
                               std::nullopt);
     tr.kind = kind;
-    if (kind == TriggerKind::burnout || kind == TriggerKind::stage_separation) {
+    if (kind == TriggerKind::ignition || kind == TriggerKind::burnout ||
+        kind == TriggerKind::stage_separation) {
       tr.name = t.string_or("name", "");
       if (!tr.name.empty()) {
         std::vector<std::string> names;
@@ -1216,9 +1218,9 @@ Trigger read_trigger(Table& parent, std::string_view key, const VehicleSettings&
         }
         if (std::find(names.begin(), names.end(), tr.name) == names.end()) {
           std::string message = std::string("no ") +
-                                (kind == TriggerKind::burnout ? "unit" : "stage") + " named " +
-                                in_double_quotes(tr.name) + " in [vehicle] (";
-          message += kind == TriggerKind::burnout ? "units: " : "stages: ";
+                                (kind != TriggerKind::stage_separation ? "unit" : "stage") +
+                                " named " + in_double_quotes(tr.name) + " in [vehicle] (";
+          message += kind != TriggerKind::stage_separation ? "units: " : "stages: ";
           for (std::size_t i = 0; i < names.size(); ++i)
             message += (i > 0 ? ", " : "") + in_double_quotes(names[i]);
           if (const auto near = nearest(tr.name, names))
@@ -1375,7 +1377,8 @@ void read_steering(Table& root, MissionSettings& m) {
   std::vector<Table> phases =
       t->tables("phases", {"start_time_s", "start_event", "start_trigger", "mode", "epsilon_deg",
                            "epsilon_file", "mu_deg", "mu_file", "elevation_deg", "elevation_file",
-                           "azimuth_deg", "azimuth_file"});
+                           "azimuth_deg", "azimuth_file", "tangent_a", "tangent_b_1_s", "tangent_c",
+                           "tangent_d_1_s", "plane"});
   m.steering.phases.clear();
   const Column time{"time_s", kNonNegative};
   for (std::size_t k = 0; k < phases.size(); ++k) {
@@ -1419,7 +1422,9 @@ void read_steering(Table& root, MissionSettings& m) {
     const auto [mode, name] =
         p.choice<SteeringMode>("mode",
                                {{"velocity_relative", SteeringMode::velocity_relative},
-                                {"attitude", SteeringMode::attitude}},
+                                {"attitude", SteeringMode::attitude},
+                                {"tangent", SteeringMode::tangent},
+                                {"guided", SteeringMode::guided}},
                                "velocity_relative");
     phase.mode = mode;
     auto angle_table = [&](std::string_view key, std::string_view file_key, const Range& range,
@@ -1430,13 +1435,86 @@ void read_steering(Table& root, MissionSettings& m) {
     if (mode == SteeringMode::velocity_relative) {
       angle_table("epsilon_deg", "epsilon_file", kDeflection, phase.epsilon_rad);
       angle_table("mu_deg", "mu_file", kDeflection, phase.mu_rad);
-    } else {
+    } else if (mode == SteeringMode::attitude) {
       angle_table("elevation_deg", "elevation_file", kElevation, phase.elevation_rad);
       angle_table("azimuth_deg", "azimuth_file", kAzimuth, phase.azimuth_rad);
+    } else if (mode == SteeringMode::tangent) {
+      // tan θ = (a + b τ)/(c + d τ), τ the time since the phase began.
+      TangentSteeringLaw& law = phase.tangent;
+      law.a = p.required_number("tangent_a");
+      law.b = p.number_or("tangent_b_1_s", 0.0);
+      law.c = p.number_or("tangent_c", 1.0);
+      law.d = p.number_or("tangent_d_1_s", 0.0);
+      if (law.a == 0.0 && law.c == 0.0)
+        p.fail_at("tangent_a", "'tangent_a' and 'tangent_c' are both 0: the law gives no angle");
+      phase.in_target_plane =
+          p.choice<bool>("plane", {{"azimuth", false}, {"target", true}}, "azimuth").first;
+      if (!phase.in_target_plane)
+        angle_table("azimuth_deg", "azimuth_file", kAzimuth, phase.azimuth_rad);
+      else if (!m.guidance.has_target)
+        p.fail_at("plane", "plane = \"target\" needs the target orbit of a [guidance] table");
+    } else if (!m.guidance.has_target) {
+      p.fail_at("mode", "mode = \"guided\" needs the target orbit of a [guidance] table");
     }
     p.finish("mode", name);
     m.steering.phases.push_back(std::move(phase));
   }
+}
+
+/// [guidance]: the orbit the guided and target-plane phases steer to.
+void read_guidance(Table& root, MissionSettings& m) {
+  std::optional<Table> t =
+      root.table("guidance", {"periapsis_height_m", "apoapsis_height_m", "semi_major_axis_m",
+                              "eccentricity", "inclination_deg", "ascending_node_deg",
+                              "cutoff_height_m", "cycle_s", "hold_time_s"});
+  if (!t) return;
+  GuidanceSettings& g = m.guidance;
+  if (m.planet.is_flat())
+    t->source().fail(t->location(), "[guidance] steers to an orbit: it needs a round planet");
+  OrbitGoal& goal = g.target;
+  goal.reference_radius_m = m.planet.equatorial_radius_m;
+  goal.mu_m3_s2 = m.planet.gm_m3_s2;
+  t->exclusive("periapsis_height_m", "semi_major_axis_m");
+  t->exclusive("apoapsis_height_m", "eccentricity");
+  const double inclination = t->required_angle("inclination_deg", closed(0.0, 180.0));
+  if (t->has("semi_major_axis_m")) {
+    const double a = t->required_number("semi_major_axis_m", kPositive);
+    const double e = t->required_number("eccentricity", Range{0.0, 1.0, false, true});
+    if (!(a * (1.0 - e) > goal.reference_radius_m))
+      t->fail_at("semi_major_axis_m",
+                 "the orbit's periapsis, a (1 - e) = " + format_number(a * (1.0 - e)) +
+                     " m, lies inside the planet's equatorial radius " +
+                     format_number(goal.reference_radius_m) + " m");
+    goal = OrbitGoal::from_elements(a, e, inclination, goal.reference_radius_m, goal.mu_m3_s2);
+  } else {
+    goal.periapsis_height_m = t->required_number("periapsis_height_m", kPositive);
+    goal.apoapsis_height_m = t->required_number("apoapsis_height_m", kPositive);
+    goal.inclination_rad = inclination;
+    if (goal.apoapsis_height_m < goal.periapsis_height_m)
+      t->fail_at("apoapsis_height_m", "the apoapsis (" + format_number(goal.apoapsis_height_m) +
+                                          " m) lies below the periapsis (" +
+                                          format_number(goal.periapsis_height_m) +
+                                          " m): not an orbit");
+  }
+  // NOTE: without a dog-leg a plane through the launch site has an inclination of at least the
+  // site's geocentric latitude.
+  if (m.launch && !m.planet.is_flat()) {
+    const double site =
+        std::abs(to_spherical(Geodesy(m.planet).to_pcpf(m.launch->site)).geocentric_latitude_rad);
+    if (std::min(inclination, kPi - inclination) < site - 1e-9)
+      t->fail_at("inclination_deg",
+                 "an inclination of " + format_number(inclination * kRadToDeg) +
+                     " deg is below the launch site's latitude (" +
+                     format_number(site * kRadToDeg) +
+                     " deg, geocentric): no plane through the site has it without a dog-leg");
+  }
+  if (t->has("ascending_node_deg"))
+    goal.ascending_node_rad = *t->angle("ascending_node_deg", kAzimuth);
+  if (t->has("cutoff_height_m")) goal.cutoff_height_m = *t->number("cutoff_height_m", kPositive);
+  g.cycle_s = t->number_or("cycle_s", g.cycle_s, kPositive);
+  g.hold_time_s = t->number_or("hold_time_s", g.hold_time_s, kNonNegative);
+  g.has_target = true;
+  t->finish();
 }
 
 void read_integration(Table& root, MissionSettings& m) {
@@ -1739,9 +1817,9 @@ std::vector<Dispersion> read_dispersions(const Source& source, const toml::table
 /// Reads a parsed mission; `dispersions` (if given) receives the [dispersions] entries.
 MissionSettings read_document(const Source& source, const toml::table& document,
                               std::vector<Dispersion>* dispersions) {
-  std::vector<std::string_view> keys{"mission",     "planet", "atmosphere", "wind",
-                                     "launch",      "start",  "vehicle",    "steering",
-                                     "integration", "end",    "output"};
+  std::vector<std::string_view> keys{"mission",  "planet",      "atmosphere", "wind",
+                                     "launch",   "start",       "vehicle",    "steering",
+                                     "guidance", "integration", "end",        "output"};
   // [dispersions] is known only when it is a table of dispersions: each entry a table, or keyed by
   // a parameter path (holding a '.'). Anything else stays an unknown table, as before the table
   // existed.
@@ -1765,6 +1843,7 @@ MissionSettings read_document(const Source& source, const toml::table& document,
   read_wind(root, m);
   read_start(root, m);
   read_vehicle(root, m);
+  read_guidance(root, m);
   read_steering(root, m);
   read_integration(root, m);
   read_end(root, m);

@@ -1,6 +1,7 @@
 #include "ascent/simulation/sequencer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ascent {
@@ -22,6 +23,8 @@ bool matches(const Trigger& trigger, EventKind kind, const std::string& label, i
       return kind == EventKind::rail_exit;
     case TriggerKind::apogee:
       return kind == EventKind::apogee && apogees == 1;
+    case TriggerKind::ignition:
+      return kind == EventKind::ignition && (trigger.name.empty() || trigger.name == label);
     case TriggerKind::burnout:
       return kind == EventKind::burnout && (trigger.name.empty() || trigger.name == label);
     case TriggerKind::stage_separation:
@@ -87,7 +90,81 @@ void FlightSequencer::start(double t, const State& x, const Geodetic& launch_poi
       for (const double node : table->x())
         if (node > 0.0 && node < mission_.end.max_time_s)
           schedule(node, Timed::node, kSteeringNode);
+  enter_steering_phase(0, t, x);
   record(EventKind::start, "", t, x);
+}
+
+// ---- guidance -----------------------------------------------------------------------------
+
+void FlightSequencer::enter_steering_phase(int phase, double t, const State& x) {
+  FlightMode& mode = model_.mode;
+  mode.steering_phase_start_s = t;
+  const SteeringPhase& p = mission_.steering.phases[static_cast<std::size_t>(phase)];
+  const bool to_orbit =
+      p.mode == SteeringMode::guided || (p.mode == SteeringMode::tangent && p.in_target_plane);
+  if (!to_orbit) return;
+  if (!has_cutoff_target_) {
+    // NOTE: fixed once: with its node free the target plane passes through the vehicle where it
+    // first steers to it.
+    cutoff_target_ =
+        cutoff_target(mission_.guidance.target, Vec3(x[0], x[1], x[2]), Vec3(x[3], x[4], x[5]));
+    has_cutoff_target_ = true;
+  }
+  mode.target_plane_normal_icp = cutoff_target_.plane_normal_icp;
+  if (p.mode == SteeringMode::guided) guide(t, x);
+}
+
+void FlightSequencer::guide(double t, const State& x) {
+  FlightMode& mode = model_.mode;
+  std::erase_if(timed_, [](const TimedAction& e) {
+    return e.kind == Timed::guidance || e.kind == Timed::guidance_cutoff;
+  });
+  if (mission_.steering.phases[static_cast<std::size_t>(mode.steering_phase)].mode !=
+      SteeringMode::guided)
+    return;
+  // The guided stages: the lowest attached one and those above it, each with its units' vacuum
+  // thrust and mass flow now (at their ignition for those yet to burn), its propellant left as
+  // seconds of burn, and the vehicle's mass at its ignition.
+  std::array<GuidedStage, kMaxGuidedStages> stages;
+  std::size_t n = 0;
+  double mass = x[6];
+  const auto& settings = mission_.vehicle.stages;
+  for (std::size_t s = static_cast<std::size_t>(mode.stage);
+       s < settings.size() && n < stages.size(); ++s) {
+    double thrust = 0.0, flow = 0.0, left = 0.0, dropped = settings[s].structure_mass_kg;
+    for (const UnitRuntime& u : model_.units) {
+      if (u.stage != static_cast<int>(s) || !u.attached) continue;
+      const bool started = !std::isnan(u.ignition_time_s);
+      if (started && !u.burning) {
+        dropped += u.unit.dry_mass() + u.unit.propellant_mass() -
+                   u.unit.propellant_consumed(u.cutoff_time_s - u.ignition_time_s);
+        continue;
+      }
+      const double tau = started ? t - u.ignition_time_s : 0.0;
+      const ThrustAndMassFlow tm = u.unit.thrust_and_mass_flow(tau, 0.0);
+      const double unburnt = u.unit.propellant_mass() - u.unit.propellant_consumed(tau);
+      thrust += tm.thrust_N;
+      flow += tm.mass_flow_kg_s;
+      left += unburnt;
+      dropped += u.unit.dry_mass() + unburnt;
+    }
+    if (flow > 0.0 && left > 0.0) stages[n++] = {thrust, thrust / flow, mass, left / flow};
+    mass -= dropped;
+  }
+  // NOTE: nothing left to guide (the guided engines have burnt out): the last command holds.
+  if (n == 0 || !mode.power_on) return;
+  PegSettings peg;
+  peg.mu_m3_s2 = mission_.planet.gm_m3_s2;
+  peg.hold_time_s = mission_.guidance.hold_time_s;
+  mode.guidance = update_peg(peg, cutoff_target_, std::span<const GuidedStage>(stages.data(), n), t,
+                             Vec3(x[0], x[1], x[2]), Vec3(x[3], x[4], x[5]), mode.guidance);
+  note_small_jump();
+  const double next = t + mission_.guidance.cycle_s;
+  const double cutoff = mode.guidance.cutoff_time_s();
+  if (mode.guidance.feasible && cutoff <= next)
+    schedule(std::max(cutoff, t), Timed::guidance_cutoff, 0);
+  else
+    schedule(next, Timed::guidance, 0);
 }
 
 bool FlightSequencer::is_live(std::size_t i) const {
@@ -171,6 +248,9 @@ void FlightSequencer::run_timed(const TimedAction& e, double t, State& x) {
       for (double tau : u.unit.breakpoints()) schedule(t + tau, Timed::node, e.index);
       record(EventKind::ignition, u.unit.name(), t, x);
       liftoff_checked_ = mode.lifted_off;
+      if (mission_.steering.phases[static_cast<std::size_t>(mode.steering_phase)].mode ==
+          SteeringMode::guided)
+        guide(t, x);
       break;
     }
     case Timed::node:
@@ -191,6 +271,16 @@ void FlightSequencer::run_timed(const TimedAction& e, double t, State& x) {
     }
     case Timed::action:
       run_action(static_cast<std::size_t>(e.index), t, x);
+      break;
+    case Timed::guidance:
+      guide(t, x);
+      break;
+    case Timed::guidance_cutoff:
+      // NOTE: the guided engines are cut off at the predicted time: the orbit is inserted.
+      if (mode.power_on) {
+        insert(t, x);
+        x = after_action_;
+      }
       break;
     case Timed::end:
       record(EventKind::end_time, "", t, x);
@@ -220,6 +310,7 @@ void FlightSequencer::run_action(std::size_t i, double t, State& x) {
       if (a.index <= model_.mode.steering_phase && a.trigger.kind != TriggerKind::time) return;
       model_.mode.steering_phase = a.index;
       note_jump_in_forces();
+      enter_steering_phase(a.index, t, x);
       record(EventKind::steering_switch, std::to_string(a.index), t, x);
       break;
     case ActionKind::parachute: {

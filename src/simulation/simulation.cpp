@@ -219,20 +219,23 @@ class FlightRunner {
     // are continuous: those at the restart point, already evaluated, still hold (the switching
     // functions' first evaluation costs none; 24 restarts in a Calisto flight).
     const bool only_kinks = sequence_.only_kinks_since_last_segment();
-    if (!only_kinks) sequence_.points().invalidate();
+    // NOTE: a guidance update moves the command a little: the step carries over, f does not.
+    const bool small_jump = sequence_.take_small_jump();
+    if (!only_kinks || small_jump) sequence_.points().invalidate();
     if (use_flight_path()) {
       run_segment(flight_path_, FlightPathSystem{&model_, &result.statistics.rhs_evaluations}, t, x,
-                  true, only_kinks);
+                  true, only_kinks, small_jump);
     } else {
       run_segment(cartesian_,
                   CartesianSystem{&model_, &result.statistics.rhs_evaluations,
                                   &sequence_.points().step_end()},
-                  t, x, false, only_kinks);
+                  t, x, false, only_kinks, small_jump);
     }
   }
 
   template <class Integ, class Sys>
-  void run_segment(Integ& integ, Sys sys, double& t, State& x, bool flight_path, bool only_kinks) {
+  void run_segment(Integ& integ, Sys sys, double& t, State& x, bool flight_path, bool only_kinks,
+                   bool small_jump) {
     auto to_cart = [&](double tt, const State& xi) {
       return flight_path ? model_.flight_path_to_cartesian(tt, xi) : xi;
     };
@@ -241,7 +244,7 @@ class FlightRunner {
     const StepperKind kind = settled_under_parachute_ ? mission_.integrator.parachute_stepper
                                                       : mission_.integrator.stepper;
     integ.initialize(sys, flight_path ? model_.cartesian_to_flight_path(t, x) : x, t, only_kinks,
-                     kind);
+                     kind, !small_jump);
     update_armed();
     FlightInstant start(points, t, x);
     for (Watch& w : watches_)

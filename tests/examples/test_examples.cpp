@@ -387,6 +387,26 @@ void check_orbital_launcher(const Flight& f) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// orbital_launcher_guided.toml
+
+void check_orbital_launcher_guided(const Flight& f) {
+  // Powered Explicit Guidance to a 300 km circular orbit at 2.5°: the bound is 1 km in
+  // each apsis height; guidance cuts off at its own predicted time, 1 s cycles, holding its
+  // command the last 4 s (measured: 299.95 x 300.06 km, i = 2.500°).
+  const Summary& s = f.result.summary;
+  EXPECT_EQ(s.termination, "orbit insertion");
+  ASSERT_TRUE(s.orbit.has_value());
+  std::printf("guided orbit %.3f x %.3f km, i = %.5f deg\n", s.orbit_periapsis_height_m / 1e3,
+              s.orbit_apoapsis_height_m / 1e3, s.orbit->inclination_rad / kDeg);
+  EXPECT_NEAR(s.orbit_periapsis_height_m, 300e3, 1e3);
+  EXPECT_NEAR(s.orbit_apoapsis_height_m, 300e3, 1e3);
+  EXPECT_NEAR(s.orbit->inclination_rad / kDeg, 2.5, 1e-3);
+  // The third stage is cut off by the guidance with propellant left (dry + payload = 410 kg).
+  ASSERT_EQ(s.burnouts.size(), 3u);
+  EXPECT_GT(s.burnouts[2].state.mass_kg, 410.0);
+}
+
+// ---------------------------------------------------------------------------------------------
 
 using Check = std::function<void(const Flight&)>;
 
@@ -402,6 +422,7 @@ const std::map<std::string, Check>& checks() {
       {"drag_projectile", check_drag_projectile},
       {"two_stage_sounding_rocket", check_two_stage_sounding_rocket},
       {"orbital_launcher", check_orbital_launcher},
+      {"orbital_launcher_guided", check_orbital_launcher_guided},
   };
   return table;
 }

@@ -99,7 +99,7 @@ TEST(TangentSteering, PlaneAxes) {
 TEST(TangentSteering, LinearTangentReachesTheTarget) {
   for (const LinearTangentProblem& p : {kLunar, kEarthLike}) {
     const LinearTangentSolution s = solve_linear_tangent(p);
-    const FlatState closed = linear_tangent_state(p.thrust_acceleration_m_s2, p.gravity_m_s2,
+    const LinearTangentState closed = linear_tangent_state(p.thrust_acceleration_m_s2, p.gravity_m_s2,
                                                   s.tan_theta0, s.rate_1_s, s.time_s);
     EXPECT_NEAR(closed.y_m, p.height_m, 1e-12 * p.height_m);
     EXPECT_NEAR(closed.u_m_s, p.horizontal_speed_m_s, 1e-12 * p.horizontal_speed_m_s);

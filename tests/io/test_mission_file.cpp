@@ -769,7 +769,8 @@ const ErrorCase kErrorCases[] = {
      "latitude_deg, longitude_deg, height_m, rail_length_m, rail_elevation_deg, rail_azimuth_deg)"},
     {"unknown_top_level_table.toml",
      "@/unknown_top_level_table.toml:13:2: error: unknown table [dispersions] (valid tables: "
-     "mission, planet, atmosphere, wind, launch, start, vehicle, steering, integration, end, "
+     "mission, planet, atmosphere, wind, launch, start, vehicle, steering, guidance, integration, "
+     "end, "
      "output)"},
     {"key_does_not_apply.toml",
      "@/key_does_not_apply.toml:3:1: error: 'scale_height_m' in [atmosphere] does not apply with "

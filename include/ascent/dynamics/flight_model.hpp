@@ -26,6 +26,7 @@
 #include <limits>
 #include <vector>
 
+#include "ascent/guidance/powered_explicit_guidance.hpp"
 #include "ascent/simulation/mission.hpp"
 #include "ascent/vehicle/propulsion.hpp"
 
@@ -51,7 +52,11 @@ struct FlightMode {
   bool fairing_attached = false;
   double parachute_cd_area_m2 = 0.0;
   int steering_phase = 0;
+  double steering_phase_start_s = 0.0;  ///< when the current phase began
   bool power_on = false;
+  /// The guided phases' command (in ICP axes) and the target orbit's plane normal (ICP).
+  PegSolution guidance;
+  Vec3 target_plane_normal_icp = Vec3::UnitZ();
 };
 
 /// The forces and the air data at one state.

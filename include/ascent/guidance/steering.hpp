@@ -5,21 +5,29 @@
 //    by ε (in its vertical plane, positive up) and μ (out of it, positive to the right), seed
 //    eq. 13. ε = μ = 0 is a gravity turn.
 //  - attitude: thrust elevation θ above the local (geodetic) horizon and azimuth ψ from north
-//  towards
-//    east: a vertical rise (θ = 90°), a pitch-over kick, or any pitch program.
+//    towards east: a vertical rise (θ = 90°), a pitch-over kick, or any pitch program.
+//  - tangent: the linear or bilinear tangent law tan θ = (a + b τ)/(c + d τ), τ the time since
+//    the phase began (tangent_steering.hpp), in the vertical plane of the azimuth ψ (geodetic
+//    horizon) or in the target orbit's plane (geocentric horizon; GuidanceSettings).
+//  - guided: closed-loop Powered Explicit Guidance to GuidanceSettings' orbit
+//    (powered_explicit_guidance.hpp): the command unit(λ + λ̇ (t − t_λ)) updated every cycle_s,
+//    and the engines cut off at the predicted time. Cartesian formulation only.
 // A program is a list of phases, entered in order; phase k starts at its start time (since launch,
-// s), at an event or a condition (vehicle/trigger.hpp) and runs until phase k+1 starts. Angle tables are in radians vs time since launch; one node means a constant.
-// While on the launch rail the thrust is along the rail, whatever the program says.
+// s), at an event or a condition (vehicle/trigger.hpp) and runs until phase k+1 starts. Angle
+// tables are in radians vs time since launch; one node means a constant. While on the launch rail
+// the thrust is along the rail, whatever the program says.
 #pragma once
 
 #include <vector>
 
+#include "ascent/guidance/orbit_target.hpp"
+#include "ascent/guidance/tangent_steering.hpp"
 #include "ascent/math/interpolation.hpp"
 #include "ascent/vehicle/trigger.hpp"
 
 namespace ascent {
 
-enum class SteeringMode { velocity_relative, attitude };
+enum class SteeringMode { velocity_relative, attitude, tangent, guided };
 
 struct SteeringPhase {
   SteeringMode mode = SteeringMode::velocity_relative;
@@ -30,11 +38,26 @@ struct SteeringPhase {
   LinearTable epsilon_rad = LinearTable({0.0}, {0.0});  ///< velocity_relative
   LinearTable mu_rad = LinearTable({0.0}, {0.0});       ///< velocity_relative
   LinearTable elevation_rad = LinearTable({0.0}, {0.5 * 3.14159265358979323846});  ///< attitude
-  LinearTable azimuth_rad = LinearTable({0.0}, {0.0});                             ///< attitude
+  LinearTable azimuth_rad =
+      LinearTable({0.0}, {0.0});  ///< attitude, tangent (unless in_target_plane)
+  /// tangent: a, b (1/s), c, d (1/s); t0_s is set when the phase starts.
+  TangentSteeringLaw tangent;
+  /// tangent: in the target orbit's plane (GuidanceSettings::target) instead of an azimuth's.
+  bool in_target_plane = false;
 };
 
 struct SteeringSettings {
   std::vector<SteeringPhase> phases{SteeringPhase{}};
+};
+
+/// The orbit the guided phases steer to, and the guidance's own settings.
+struct GuidanceSettings {
+  bool has_target = false;
+  OrbitGoal target;
+  /// Time between guidance updates (the Shuttle's PEG ran every 2 s; 1 s here by default).
+  double cycle_s = 1.0;
+  /// Within this of the predicted cut-off the command is held, s.
+  double hold_time_s = 4.0;
 };
 
 }  // namespace ascent

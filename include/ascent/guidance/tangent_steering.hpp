@@ -80,10 +80,10 @@ LinearTangentSolution solve_linear_tangent(const LinearTangentProblem& problem);
 
 /// The closed-form state of the law tan θ = p₀ − c t from rest at the origin, at time t:
 /// x, y (m), u, v (m/s). Valid for c ≠ 0.
-struct FlatState {
+struct LinearTangentState {
   double x_m = 0.0, y_m = 0.0, u_m_s = 0.0, v_m_s = 0.0;
 };
-FlatState linear_tangent_state(double thrust_acceleration_m_s2, double gravity_m_s2,
+LinearTangentState linear_tangent_state(double thrust_acceleration_m_s2, double gravity_m_s2,
                                double tan_theta0, double rate_1_s, double t_s);
 
 }  // namespace ascent

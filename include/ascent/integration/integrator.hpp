@@ -49,12 +49,14 @@ class Integrator {
   /// Starts (or restarts) at (t, x). keep_step: continue with the step the controller last
   /// proposed (a restart at a kink, such as a thrust-curve node); otherwise start again from the
   /// initial step (a jump in the forces: ignition, burnout, a parachute opening).
-  /// kind: the stepper for this segment.
-  void initialize(System system, const State& x, double t, bool keep_step, StepperKind kind) {
+  /// kind: the stepper for this segment. same_derivative: false where the forces changed a little
+  /// (a guidance update): the step carries over, but f is evaluated again at the start.
+  void initialize(System system, const State& x, double t, bool keep_step, StepperKind kind,
+                  bool same_derivative = true) {
     // NOTE: at a kink the derivative is continuous: where the restart is from the very point the
     // last step ended at (a thrust-curve node it landed on), that step's last stage is f there,
     // for the same stepper or the other one (a change of stepper is a kink too).
-    const bool at_end_point = keep_step && started_ && t == t_ && x == x_;
+    const bool at_end_point = keep_step && same_derivative && started_ && t == t_ && x == x_;
     const State* f_end = at_end_point ? end_derivative() : nullptr;
     started_ = true;
     if (at_end_point && kind == kind_ &&

@@ -130,6 +130,7 @@ struct MissionSettings {
   Wind wind;
   VehicleSettings vehicle;
   SteeringSettings steering;
+  GuidanceSettings guidance;
   std::optional<LaunchSite> launch;  ///< exactly one of launch and free_start
   std::optional<FreeStart> free_start;
   Formulation formulation = Formulation::cartesian;

@@ -104,6 +104,13 @@ class FlightSequencer {
     return only;
   }
   bool only_kinks_pending() const { return only_kinks_; }
+  /// Whether an action since the last call changed the forces a little, continuously in time
+  /// from there on (a guidance update): the step may carry over, the derivative may not. Resets.
+  bool take_small_jump() {
+    const bool jumped = small_jump_;
+    small_jump_ = false;
+    return jumped;
+  }
   /// Whether a parachute opened since the last call (the loop changes tolerances and stepper).
   bool take_parachute_opened() {
     const bool opened = parachute_opened_;
@@ -121,7 +128,17 @@ class FlightSequencer {
   FlightResult& result() { return result_; }
 
  private:
-  enum class Timed { ignition, node, burnout, separation, parachute_deploy, action, end };
+  enum class Timed {
+    ignition,
+    node,
+    burnout,
+    separation,
+    parachute_deploy,
+    action,
+    guidance,         ///< a guidance update of the guided phase
+    guidance_cutoff,  ///< the guided engines' predicted cut-off
+    end
+  };
   struct TimedAction {
     double time;
     Timed kind;
@@ -145,6 +162,14 @@ class FlightSequencer {
   void separate(int stage, double t, State& x);
   void drop_mass(State& x, double dm, const std::string& what);
   void jettison_fairing(double t, State& x);
+  /// Sets up the target plane (and the guidance) where the phase entered at t steers to an orbit.
+  void enter_steering_phase(int phase, double t, const State& x);
+  /// A guidance update at (t, x): the new command and the next update or the cut-off scheduled.
+  void guide(double t, const State& x);
+  void note_small_jump() {
+    small_jump_ = true;
+    ++revision_;
+  }
   void note_jump_in_forces() {
     only_kinks_ = false;
     ++revision_;
@@ -172,6 +197,9 @@ class FlightSequencer {
   bool done_ = false;
   bool only_kinks_ = false;
   bool parachute_opened_ = false;
+  bool small_jump_ = false;
+  bool has_cutoff_target_ = false;
+  CutoffTarget cutoff_target_;  ///< of the guidance, fixed at the first phase that steers to it
   bool liftoff_checked_ = false;
   static constexpr int kSteeringNode = -1;  ///< the index of a steering table's node
 };

@@ -2,10 +2,10 @@
 // jettison, a parachute's deployment, the start of a steering phase, the end of the flight.
 //
 // A trigger is a time since launch, an event of the flight (lift-off, rail exit, apogee, the
-// burnout of a unit, the separation of a stage, each by name or any), or a condition: a quantity
-// of the flight crossing a value upwards or downwards. The action follows its trigger after
-// delay_s. Conditions are located like every switching function, to the event tolerance on the
-// integrator's dense output (simulation/event_detector.hpp); a condition reads the state as it
+// ignition or burnout of a unit, the separation of a stage, each by name or any), or a condition: a
+// quantity of the flight crossing a value upwards or downwards. The action follows its trigger
+// after delay_s. Conditions are located like every switching function, to the event tolerance on
+// the integrator's dense output (simulation/event_detector.hpp); a condition reads the state as it
 // is when the action is pending, so one already past its value when armed fires only at its next
 // crossing in its direction.
 #pragma once
@@ -19,6 +19,7 @@ enum class TriggerKind {
   liftoff,                 ///< the vehicle leaves the pad (thrust above weight along the rail)
   rail_exit,               ///< the vehicle leaves the rail
   apogee,                  ///< the first apogee (height rate through zero, decreasing)
+  ignition,                ///< a unit's ignition (name: the unit; empty: any unit)
   burnout,                 ///< a unit's burnout (name: the unit; empty: any unit)
   stage_separation,        ///< a stage's separation (name: the stage; empty: any stage)
   height_above_ground,     ///< value: m above the ground (the launch site's height)

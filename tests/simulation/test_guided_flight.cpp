@@ -1,0 +1,144 @@
+// Guided and tangent steering flown by the engine (guidance/steering.hpp).
+//
+//  - The linear tangent law of Bryson & Ho (Applied Optimal Control, 1975, §2.7) flown as a
+//    mission's "tangent" phase in its own problem (flat Earth, uniform gravity, vacuum, constant
+//    thrust acceleration): at the closed form's time T the flight has the height, the horizontal
+//    speed and the zero vertical speed the closed form reaches. Tolerance 1e-6 relative: the
+//    engine's mass flow is 1e-9 of the mass per second (Isp 1e9 s), which changes the acceleration
+//    by under 3e-7 over the burn, and the integration runs at 1e-12.
+//  - Powered Explicit Guidance on the guided launcher example, with 20 % more payload: the orbit
+//    within 1 km of 300 km in both apsis heights and 0.001° of the inclination (the issue's bound).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "../support/scratch_directory.hpp"
+#include "ascent/guidance/tangent_steering.hpp"
+#include "ascent/io/input_error.hpp"
+#include "ascent/io/mission_file.hpp"
+#include "ascent/simulation/simulation.hpp"
+
+namespace {
+
+using namespace ascent;
+
+std::string number(double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+class GuidedFlight : public ::testing::Test {
+ protected:
+  MissionSettings read(const std::string& text) {
+    return io::read_mission(scratch_.write("mission.toml", text));
+  }
+  std::string error_of(const std::string& text) {
+    try {
+      (void)read(text);
+    } catch (const io::InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  test_support::ScratchDirectory scratch_{"guided"};
+};
+
+TEST_F(GuidedFlight, LinearTangentPhaseReachesBrysonAndHosEndState) {
+  const double g = kStandardGravity, mass = 1000.0, a_T = 2.0 * g;
+  const LinearTangentProblem problem{a_T, g, 50e3, 2000.0};
+  const LinearTangentSolution opt = solve_linear_tangent(problem);
+  const std::string text = R"(
+[planet]
+model = "flat_earth"
+gravitation = "uniform"
+[atmosphere]
+model = "vacuum"
+[start]
+kind = "speed_azimuth_elevation"
+latitude_deg = 0.0
+longitude_deg = 0.0
+height_m = 0.0
+speed_m_s = 0.0
+azimuth_deg = 90.0
+elevation_deg = 90.0
+ground_height_m = -1.0
+[vehicle]
+[[vehicle.stages]]
+name = "ascent stage"
+structure_mass_kg = )" + number(mass - 1.0) +
+                           R"(
+[[vehicle.stages.motors]]
+type = "liquid"
+name = "engine"
+vacuum_thrust_N = )" + number(a_T * mass) +
+                           R"(
+vacuum_isp_s = 1e9
+propellant_mass_kg = 1.0
+[[steering.phases]]
+mode = "tangent"
+tangent_a = )" + number(opt.law().a) +
+                           R"(
+tangent_b_1_s = )" + number(opt.law().b) +
+                           R"(
+azimuth_deg = 90.0
+[integration]
+relative_tolerance = 1e-12
+absolute_tolerance = 1e-12
+[end]
+max_time_s = )" + number(opt.time_s) +
+                           R"(
+[output]
+interval_s = 0.0
+)";
+  const FlightResult r = simulate(read(text));
+  const Sample& end = r.events.back().state;
+  EXPECT_NEAR(end.time_s, opt.time_s, 1e-9);
+  EXPECT_NEAR(end.height_m, problem.height_m, 1e-6 * problem.height_m);
+  EXPECT_NEAR(end.v_rel_ned_m_s.y(), problem.horizontal_speed_m_s,
+              1e-6 * problem.horizontal_speed_m_s);  // east
+  EXPECT_NEAR(end.v_rel_ned_m_s.z(), 0.0, 1e-6 * problem.horizontal_speed_m_s);
+  EXPECT_NEAR(end.downrange_m, opt.downrange_m, 1e-6 * opt.downrange_m);
+}
+
+TEST_F(GuidedFlight, PoweredExplicitGuidanceCarriesTwentyPercentMorePayload) {
+  MissionSettings m =
+      io::read_mission(std::string(ASCENT_EXAMPLES_DIR) + "/orbital_launcher_guided.toml");
+  m.vehicle.payload_mass_kg *= 1.2;
+  m.output.interval_s = 0.0;
+  const Summary s = simulate(m).summary;
+  ASSERT_TRUE(s.orbit.has_value());
+  EXPECT_EQ(s.termination, "orbit insertion");
+  EXPECT_NEAR(s.orbit_periapsis_height_m, 300e3, 1e3);
+  EXPECT_NEAR(s.orbit_apoapsis_height_m, 300e3, 1e3);
+  EXPECT_NEAR(s.orbit->inclination_rad * kRadToDeg, 2.5, 1e-3);
+}
+
+TEST_F(GuidedFlight, GuidanceTargetsThatAreNoOrbitAreRefused) {
+  const std::string base = R"(
+[launch]
+latitude_deg = -2.3733
+longitude_deg = -44.3967
+height_m = 40.0
+[vehicle]
+[[vehicle.stages]]
+structure_mass_kg = 100.0
+[[steering.phases]]
+mode = "guided"
+)";
+  EXPECT_NE(error_of(base).find("mode = \"guided\" needs the target orbit of a [guidance] table"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "[guidance]\nperiapsis_height_m = 300e3\napoapsis_height_m = "
+                            "200e3\ninclination_deg = 5.0\n")
+                .find("lies below the periapsis"),
+            std::string::npos);
+  const std::string low = error_of(base +
+                                   "[guidance]\nperiapsis_height_m = 300e3\n"
+                                   "apoapsis_height_m = 300e3\ninclination_deg = 1.0\n");
+  EXPECT_NE(low.find("below the launch site's latitude"), std::string::npos) << low;
+  EXPECT_NE(low.find("mission.toml:"), std::string::npos) << low;
+}
+
+}  // namespace
