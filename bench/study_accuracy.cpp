@@ -42,7 +42,7 @@ void study(const std::string& dir, const Case& c) {
   const Scheme schemes[] = {
       {"dopri5, ros34pw2 under parachutes", StepperKind::dopri5, StepperKind::ros34pw2},
       {"dopri5", StepperKind::dopri5, StepperKind::dopri5},
-      {"rkf78", StepperKind::rkf78, StepperKind::rkf78},
+      {"dop853", StepperKind::dop853, StepperKind::dop853},
   };
   for (const Scheme& scheme : schemes) {
     if (c.orbital && scheme.parachute_stepper != scheme.stepper) continue;  // no parachutes

@@ -1312,9 +1312,17 @@ void read_integration(Table& root, MissionSettings& m) {
         "formulation = \"flight_path\" needs a round planet: use \"cartesian\" on a flat one");
   const std::initializer_list<std::pair<const char*, StepperKind>> steppers = {
       {"dopri5", StepperKind::dopri5},
-      {"rkf78", StepperKind::rkf78},
+      {"dop853", StepperKind::dop853},
       {"rk4", StepperKind::rk4},
       {"ros34pw2", StepperKind::ros34pw2}};
+  // NOTE: RKF 7(8) was replaced by DOP853 (same order class, with a dense output); a file that
+  // still names it gets the replacement's name rather than the nearest spelling ("rk4").
+  for (const char* key : {"stepper", "parachute_stepper"})
+    if (t->string(key) == "rkf78")
+      t->fail_at(key,
+                 "stepper \"rkf78\" (Runge-Kutta-Fehlberg 7(8)) was replaced by \"dop853\" "
+                 "(Dormand-Prince 8(5,3), Hairer, Nørsett & Wanner 1993): write " +
+                     std::string(key) + " = \"dop853\"");
   s.stepper = t->choice<StepperKind>("stepper", steppers, "dopri5").first;
   s.parachute_stepper = t->choice<StepperKind>("parachute_stepper", steppers, "ros34pw2").first;
   s.relative_tolerance = t->number_or("relative_tolerance", s.relative_tolerance, kPositive);

@@ -41,7 +41,7 @@ double fly_to(Integrator<Growth7>& integ, double t_end) {
 }  // namespace
 
 TEST(Integrator, ARestartAtAKinkFromTheEndPointCostsNoEvaluation) {
-  for (const StepperKind kind : {StepperKind::dopri5, StepperKind::ros34pw2}) {
+  for (const StepperKind kind : {StepperKind::dopri5, StepperKind::dop853, StepperKind::ros34pw2}) {
     long n = 0;
     Integrator<Growth7> integ(settings(1e-9));
     start_at_one(integ, n, kind);

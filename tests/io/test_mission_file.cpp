@@ -657,7 +657,7 @@ time_s = 12.0
 
 [integration]
 formulation = "flight_path"
-stepper = "rkf78"
+stepper = "dop853"
 parachute_stepper = "dopri5"
 relative_tolerance = 1e-11
 absolute_tolerance = 1e-8
@@ -688,7 +688,7 @@ record_events = false
   EXPECT_EQ(m.vehicle.parachutes[0].value, 12.0);
   EXPECT_EQ(m.vehicle.parachutes[0].lag_s, 0.0);
   EXPECT_EQ(m.formulation, Formulation::flight_path);
-  EXPECT_EQ(m.integrator.stepper, StepperKind::rkf78);
+  EXPECT_EQ(m.integrator.stepper, StepperKind::dop853);
   EXPECT_EQ(m.integrator.parachute_stepper, StepperKind::dopri5);
   EXPECT_EQ(m.integrator.relative_tolerance, 1e-11);
   EXPECT_EQ(m.integrator.absolute_tolerance, 1e-8);
@@ -736,7 +736,7 @@ TEST_F(MissionFile, ErrorsInInlineTablesAndSuggestions) {
   EXPECT_EQ(error_of(kFreeStart + kBall + "[integration]\nstepper = \"RK4\"\n"),
             at(13, 11) +
                 "unknown value \"RK4\" for 'stepper' (expected one of: \"dopri5\", "
-                "\"rkf78\", \"rk4\", \"ros34pw2\"; did you mean \"rk4\"?)");
+                "\"dop853\", \"rk4\", \"ros34pw2\"; did you mean \"rk4\"?)");
   EXPECT_EQ(error_of("launch = { latitude_deg = 0.0 }\n" + kBall),
             at(1, 10) + "missing required key 'longitude_deg' in [launch]");
 }
@@ -819,7 +819,13 @@ const ErrorCase kErrorCases[] = {
      "\"us76\", \"vacuum\", \"exponential\", \"table\"; did you mean \"us76\"?)"},
     {"unknown_stepper.toml",
      "@/unknown_stepper.toml:14:11: error: unknown value \"rk45\" for 'stepper' (expected one of: "
-     "\"dopri5\", \"rkf78\", \"rk4\", \"ros34pw2\"; did you mean \"rk4\"?)"},
+     "\"dopri5\", \"dop853\", \"rk4\", \"ros34pw2\"; did you mean \"rk4\"?)"},
+    // RKF 7(8), replaced by DOP853: the replacement named, not the nearest spelling ("rk4")
+    {"replaced_stepper_rkf78.toml",
+     "@/replaced_stepper_rkf78.toml:14:11: error: stepper \"rkf78\" (Runge-Kutta-Fehlberg 7(8)) "
+     "was "
+     "replaced by \"dop853\" (Dormand-Prince 8(5,3), Hairer, Nørsett & Wanner 1993): write "
+     "stepper = \"dop853\""},
     {"unknown_parachute_trigger.toml",
      "@/unknown_parachute_trigger.toml:16:10: error: unknown value \"altitude\" for 'deploy' "
      "(expected one of: \"apogee\", \"height\", \"time\")"},

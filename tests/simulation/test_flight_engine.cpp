@@ -223,8 +223,8 @@ TEST(FlightEngine, SteeringPhaseStartsAtAnEvent) {
   EXPECT_LT(r.trajectory.back().flight_path_angle_rad, 80.0 * kDegToRad);
 }
 
-// The three steppers fly Calisto to the same apogee and landing (dopri5 and rkf78 at 1e-12 to 1 mm;
-// RK4 at a fixed 2 ms, whose global error ∝ h⁴ is below 1 cm here).
+// The three steppers fly Calisto to the same apogee and landing (dopri5 and dop853 at 1e-12 to 1
+// mm; RK4 at a fixed 2 ms, whose global error ∝ h⁴ is below 1 cm here).
 TEST(FlightEngine, StepperAgreementOnATypicalFlight) {
   MissionSettings m = vacuum_mission(earth_wgs84(), GravitationKind::zonal);
   m.atmosphere = Atmosphere(Us1976Atmosphere{});
@@ -239,7 +239,7 @@ TEST(FlightEngine, StepperAgreementOnATypicalFlight) {
   s.aerodynamics.cd_power_off = LinearTable({0.0, 0.9, 1.1, 2.0}, {0.4, 0.45, 0.6, 0.5});
   m.vehicle.stages.push_back(s);
   std::vector<FlightResult> results;
-  for (StepperKind k : {StepperKind::dopri5, StepperKind::rkf78, StepperKind::rk4}) {
+  for (StepperKind k : {StepperKind::dopri5, StepperKind::dop853, StepperKind::rk4}) {
     m.integrator.stepper = k;
     m.integrator.relative_tolerance = m.integrator.absolute_tolerance = 1e-12;
     m.integrator.fixed_step_s = 0.002;
@@ -256,7 +256,7 @@ TEST(FlightEngine, StepperAgreementOnATypicalFlight) {
   // ROS34PW2 as the stepper of the whole flight, the rail included (where its W, the flight
   // model's own Jacobian, leaves the forces out): 3rd order, so at 1e-10. NOTE: the bounds are
   // what that tolerance lets one step make on the ICP coordinates, 1e-10 × 6.4e6 m = 6.4e-4 m
-  // (the same as RKF 7(8)'s above), and, for the rail-exit speed, 1e-10 of the 410 m/s ICP
+  // (the same as DOP853's above), and, for the rail-exit speed, 1e-10 of the 410 m/s ICP
   // velocity there (4e-8 m/s) for each step on the rail, with room for 25 of them; measured
   // 1.3e-6 m, 7.6e-8 m/s and 6.3e-7 m.
   m.integrator.stepper = m.integrator.parachute_stepper = StepperKind::ros34pw2;

@@ -2,6 +2,7 @@
 // builds the same from examples/*.toml).
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "ascent/io/csv.hpp"
@@ -51,6 +52,32 @@ inline MissionSettings calisto() {
   m.vehicle.parachutes.push_back({"drogue", 1.0, ParachuteTrigger::apogee, 0.0, 1.5});
   m.vehicle.parachutes.push_back(
       {"main", 10.0, ParachuteTrigger::descending_height_above_ground, 800.0, 1.5});
+  return m;
+}
+
+/// A coast in low Earth orbit for `orbits` revolutions: an inert 1000 kg body started in ICP on a
+/// circular orbit 400 km above the equatorial radius, 51.6° inclined, in vacuum about the WGS-84
+/// Earth with J2 (zonal); samples every 10 s; the default integrator settings otherwise.
+inline MissionSettings leo_coast(double orbits) {
+  MissionSettings m;
+  m.name = "leo_coast";
+  m.planet = earth_wgs84();
+  m.gravitation = GravitationKind::zonal;
+  m.atmosphere = Atmosphere(VacuumAtmosphere{});
+  const double r = m.planet.equatorial_radius_m + 400e3, mu = m.planet.gm_m3_s2;
+  const double v = std::sqrt(mu / r), inclination = 51.6 * kDegToRad;
+  FreeStart start;
+  start.inertial = true;
+  start.r_icp_m = Vec3(r, 0.0, 0.0);
+  start.v_icp_m_s = Vec3(0.0, v * std::cos(inclination), v * std::sin(inclination));
+  m.free_start = start;
+  StageSettings body;
+  body.name = "body";
+  body.structure_mass_kg = 1000.0;
+  m.vehicle.name = "body";
+  m.vehicle.stages.push_back(body);
+  m.end.max_time_s = orbits * 2.0 * kPi * std::sqrt(r * r * r / mu);
+  m.output.interval_s = 10.0;
   return m;
 }
 

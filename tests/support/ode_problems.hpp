@@ -80,8 +80,14 @@ double mid_step_error(double h, double& end_error) {
   stepper.initialize(f, {1.0}, 0.0, h);
   stepper.do_step(f, h);
   std::array<double, 1> mid, end;
-  stepper.calc_state(0.5 * h, mid);
-  stepper.calc_state(h, end);
+  // NOTE: a dense output with stages of its own (DOP853's) takes the system.
+  if constexpr (requires { stepper.calc_state(f, h, end); }) {
+    stepper.calc_state(f, 0.5 * h, mid);
+    stepper.calc_state(f, h, end);
+  } else {
+    stepper.calc_state(0.5 * h, mid);
+    stepper.calc_state(h, end);
+  }
   end_error = std::abs(end[0] - stepper.current_state()[0]);
   return std::abs(mid[0] - std::exp(0.5 * h));
 }

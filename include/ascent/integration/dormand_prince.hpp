@@ -38,36 +38,22 @@ class DormandPrince5 : public StepEnds<N> {
 
   explicit DormandPrince5(const Settings& s) : Base(s) {}
 
-  /// Starts at (t, x) with a first step dt; evaluates f(t, x) unless given as `f`.
-  template <class System>
-  void initialize(System& system, const Vector& x, double t, double dt, const Vector* f = nullptr) {
-    this->start(system, x, t, dt, f);
-  }
-
   /// One accepted step, of at most t_limit − current_time() (> 0). Returns the rejected tries.
   template <class System>
   int do_step(System& system, double t_limit) {
-    this->begin_step();
-    int rejected = 0;
-    for (;;) {
-      const double remaining = t_limit - t0_;
-      const bool landing = dt_ >= remaining;
-      const double h = landing ? remaining : dt_;
-      const double e = attempt(system, h, landing ? t_limit : t0_ + h);
-      if (e <= 1.0) {
-        t1_ = landing ? t_limit : t0_ + h;
-        double next = h;
-        // NOTE: not longer right after a rejection (as Hairer & Wanner's DOPRI5 code, and
-        // ROS34PW2 here): across the drag table's kinks the grown step failed again (Calisto's
-        // coast: 9 rejections → 4; 641 → 617 evaluations, docs/performance.md).
-        if (e < 0.5 && rejected == 0) next = h * 0.9 * std::pow(std::max(e, kMinError), -1.0 / 5.0);
-        dt_ = std::min(next, control_.max_step);
-        return rejected;
-      }
-      require_step_possible("dopri5", ++rejected, 500, h, t0_);
-      dt_ = std::min(h * std::max(std::isfinite(e) ? 0.9 * std::pow(e, -1.0 / 3.0) : 0.0, 0.2),
-                     control_.max_step);
-    }
+    return this->controlled_step(
+        "dopri5", t_limit, [&](double h, double t_end) { return attempt(system, h, t_end); },
+        [](double e, double h, int rejected) {
+          // NOTE: not longer right after a rejection (as Hairer & Wanner's DOPRI5 code, and
+          // ROS34PW2 here): across the drag table's kinks the grown step failed again (Calisto's
+          // coast: 9 rejections → 4; 641 → 617 evaluations, docs/performance.md).
+          if (e < 0.5 && rejected == 0)
+            return h * 0.9 * std::pow(std::max(e, kMinError), -1.0 / 5.0);
+          return h;
+        },
+        [](double e, double h) {
+          return h * std::max(std::isfinite(e) ? 0.9 * std::pow(e, -1.0 / 3.0) : 0.0, 0.2);
+        });
   }
 
   /// The state at t in [previous_time(), current_time()], 4th order (Shampine's interpolant).

@@ -1,11 +1,11 @@
-// One interface over the Boost.Odeint steppers ascent uses, with dense output for events and
+// One interface over the steppers ascent uses, with dense output for events and
 // output sampling, and steps that land exactly on a given time (discontinuities are never stepped
 // across: the caller restarts there).
 //
 //  - dopri5: Dormand & Prince (1980) 5(4) with its native 4th-order dense output (Shampine 1986),
 //    dormand_prince.hpp; error control per component on |err| ≤ abs + rel (|x| + h |ẋ|).
-//  - rkf78: Fehlberg (1968) 7(8), controlled; the state inside a step is computed by re-taking the
-//    7th-order step from its start to the requested time, so it keeps the method's full order.
+//  - dop853: Dormand–Prince 8(5,3) (Hairer, Nørsett & Wanner 1993, §II.5) with its 7th-order dense
+//    output (§II.6), dop853.hpp; the same error scale as dopri5.
 //  - rk4: classical Runge–Kutta, fixed step; inside a step likewise by re-stepping.
 //  - ros34pw2: the Rosenbrock-W method of rosenbrock_w.hpp (stiff phases), Hermite dense output.
 //
@@ -16,6 +16,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "ascent/dynamics/flight_model.hpp"
+#include "ascent/integration/dop853.hpp"
 #include "ascent/integration/dormand_prince.hpp"
 #include "ascent/integration/rosenbrock_w.hpp"
 
@@ -34,8 +35,7 @@ class Integrator {
   explicit Integrator(const IntegratorSettings& s)
       : settings_(s),
         dopri5_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
-        controlled78_(typename Controlled78::error_checker_type(s.absolute_tolerance,
-                                                                s.relative_tolerance, 1.0, 1.0)),
+        dop853_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
         rosenbrock_(
             RosenbrockW34<7>::Settings{{s.absolute_tolerance, s.relative_tolerance, s.max_step_s}}),
         kind_(s.stepper) {
@@ -57,13 +57,13 @@ class Integrator {
     const bool at_end_point = keep_step && started_ && t == t_ && x == x_;
     const State* f_end = at_end_point ? end_derivative() : nullptr;
     started_ = true;
-    if (at_end_point && kind == kind_ &&
-        (kind_ == StepperKind::dopri5 || kind_ == StepperKind::ros34pw2)) {
+    if (at_end_point && kind == kind_ && kind_ != StepperKind::rk4) {
       system_ = system;
       t_prev_ = t;
       x_prev_ = x;
       dt_ = std::min(dt_, settings_.max_step_s);
       if (kind_ == StepperKind::dopri5) dopri5_.continue_at_kink(dt_);
+      if (kind_ == StepperKind::dop853) dop853_.continue_at_kink(dt_);
       if (kind_ == StepperKind::ros34pw2) rosenbrock_.continue_at_kink(dt_);
       return;
     }
@@ -85,61 +85,33 @@ class Integrator {
     }
     dt_ = std::min(dt_, settings_.max_step_s);
     if (kind_ == StepperKind::dopri5) dopri5_.initialize(system_, x, t, dt_, f_end);
+    if (kind_ == StepperKind::dop853) dop853_.initialize(system_, x, t, dt_, f_end);
     if (kind_ == StepperKind::ros34pw2) rosenbrock_.initialize(system_, x, t, dt_, f_end);
   }
 
   /// Changes the error tolerances of the adaptive steppers from the next step on.
   void set_tolerances(double absolute, double relative) {
     dopri5_.set_tolerances(absolute, relative);
+    dop853_.set_tolerances(absolute, relative);
     rosenbrock_.set_tolerances(absolute, relative);
-    controlled78_ =
-        Controlled78(typename Controlled78::error_checker_type(absolute, relative, 1.0, 1.0));
   }
 
   /// One step, ending at most at t_limit (> current time). Afterwards the interval
   /// [previous_time(), current_time()] holds dense output.
   void step(double t_limit) {
-    namespace odeint = boost::numeric::odeint;
     t_prev_ = t_;
     x_prev_ = x_;
     const double remaining = t_limit - t_;
     switch (kind_) {
-      case StepperKind::ros34pw2: {
-        rejected_ += rosenbrock_.do_step(system_, t_limit);
-        t_ = rosenbrock_.current_time();
-        x_ = rosenbrock_.current_state();
-        dt_ = rosenbrock_.current_time_step();
-        ++steps_;
+      case StepperKind::ros34pw2:
+        adaptive_step(rosenbrock_, t_limit);
         break;
-      }
-      case StepperKind::dopri5: {
-        rejected_ += dopri5_.do_step(system_, t_limit);
-        t_ = dopri5_.current_time();
-        x_ = dopri5_.current_state();
-        dt_ = dopri5_.current_time_step();
-        ++steps_;
+      case StepperKind::dopri5:
+        adaptive_step(dopri5_, t_limit);
         break;
-      }
-      case StepperKind::rkf78: {
-        double t = t_;
-        double dt = std::min({dt_, remaining, settings_.max_step_s});
-        State x = x_;
-        for (int tries = 0;; ++tries) {
-          const bool landing = dt >= remaining;
-          if (landing) dt = remaining;
-          if (controlled78_.try_step(system_, x, t, dt) == odeint::success) {
-            if (landing) t = t_limit;
-            break;
-          }
-          ++rejected_;
-          if (tries > 500) throw DomainError("rkf78: step size underflow");
-        }
-        t_ = t;
-        x_ = x;
-        dt_ = std::min(dt, settings_.max_step_s);
-        ++steps_;
+      case StepperKind::dop853:
+        adaptive_step(dop853_, t_limit);
         break;
-      }
       case StepperKind::rk4: {
         const double dt = std::min(settings_.fixed_step_s, remaining);
         rk4_.do_step(system_, x_, t_, dt);
@@ -167,8 +139,8 @@ class Integrator {
       case StepperKind::ros34pw2:
         rosenbrock_.calc_state(t, out);
         return;
-      case StepperKind::rkf78:
-        rkf78_.do_step(system_, x_prev_, t_prev_, out, t - t_prev_);
+      case StepperKind::dop853:
+        dop853_.calc_state(system_, t, out);
         return;
       case StepperKind::rk4:
         rk4_.do_step(system_, x_prev_, t_prev_, out, t - t_prev_);
@@ -189,7 +161,7 @@ class Integrator {
   /// in the forces (a parachute opening: 14 g) it gives 10 ms where a fixed first step would
   /// either waste steps growing from 1 ms or overshoot.
   double starting_step(const State& x0, double t0, const State* f_known, State& f0) {
-    const int order = kind_ == StepperKind::ros34pw2 ? 3 : (kind_ == StepperKind::rkf78 ? 7 : 5);
+    const int order = kind_ == StepperKind::ros34pw2 ? 3 : (kind_ == StepperKind::dop853 ? 8 : 5);
     State x1, f1;
     if (f_known)
       f0 = *f_known;
@@ -222,10 +194,11 @@ class Integrator {
 
   double previous_time() const { return t_prev_; }
   double current_time() const { return t_; }
-  /// f at the current end point where the stepper holds it (DOPRI5's last stage, ROS34PW2's end
-  /// evaluation), else nullptr.
+  /// f at the current end point where the stepper holds it (DOPRI5's and DOP853's last stage,
+  /// ROS34PW2's end evaluation), else nullptr.
   const State* end_derivative() const {
     if (kind_ == StepperKind::dopri5) return &dopri5_.current_derivative();
+    if (kind_ == StepperKind::dop853) return &dop853_.current_derivative();
     if (kind_ == StepperKind::ros34pw2) return &rosenbrock_.current_derivative();
     return nullptr;
   }
@@ -234,14 +207,20 @@ class Integrator {
   long rejected_steps() const { return rejected_; }
 
  private:
-  using Rkf78 = boost::numeric::odeint::runge_kutta_fehlberg78<State>;
-  using Controlled78 = boost::numeric::odeint::controlled_runge_kutta<Rkf78>;
+  /// One accepted step of an adaptive stepper of this folder, which it then reports.
+  template <class Stepper>
+  void adaptive_step(Stepper& stepper, double t_limit) {
+    rejected_ += stepper.do_step(system_, t_limit);
+    t_ = stepper.current_time();
+    x_ = stepper.current_state();
+    dt_ = stepper.current_time_step();
+    ++steps_;
+  }
 
   IntegratorSettings settings_;
   System system_{};
   DormandPrince5<7> dopri5_;
-  Rkf78 rkf78_;
-  Controlled78 controlled78_;
+  Dop853<7> dop853_;
   boost::numeric::odeint::runge_kutta4<State> rk4_;
   RosenbrockW34<7> rosenbrock_;
   StepperKind kind_;

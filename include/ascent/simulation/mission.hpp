@@ -44,7 +44,7 @@ enum class Formulation {
 
 enum class StepperKind {
   dopri5,    ///< Dormand–Prince 5(4), native dense output (default)
-  rkf78,     ///< Runge–Kutta–Fehlberg 7(8), dense output by re-stepping from the step start
+  dop853,    ///< Dormand–Prince 8(5,3) of Hairer, Nørsett & Wanner, 7th-order dense output
   rk4,       ///< classical fixed-step Runge–Kutta 4, for comparison with simple tools
   ros34pw2,  ///< Rosenbrock-W 3(2) of Rang & Angermann, L-stable, for stiff phases
 };

@@ -104,7 +104,7 @@ class SampleSink {
 
 struct IntegrationStatistics {
   long steps = 0;
-  long rejected_steps = 0;  ///< counted by rkf78 only (Odeint's dense dopri5 hides its retries)
+  long rejected_steps = 0;  ///< retried steps of the adaptive steppers (dopri5, dop853, ros34pw2)
   long rhs_evaluations = 0;
   long restarts = 0;
 };
