@@ -6,6 +6,7 @@
 
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <limits>
 
 #include "../support/missions.hpp"
 #include "../support/ode_problems.hpp"
@@ -201,4 +202,27 @@ TEST(Dop853Flight, ExamplesFlyToTheSameApogeeAndOrbitAsDopri5) {
   EXPECT_NEAR(launcher853.summary.orbit->semi_major_axis_m,
               launcher5.summary.orbit->semi_major_axis_m, 1.0);
   EXPECT_NEAR(launcher853.summary.orbit->eccentricity, launcher5.summary.orbit->eccentricity, 1e-6);
+}
+
+// A state the models cannot evaluate: f = cos t up to t = 1 and NaN beyond. From a first step of
+// 10 the tries whose stages reach past t = 1 are rejected (a NaN error counts as infinitely bad)
+// and shrunk by Hairer's largest factor, 1/3: 10, 10/3 and 10/9 fail (their last stages lie at
+// t₀ + h > 1), 10/27 passes, with y = sin h to rounding (an 8th-order step on a smooth f).
+TEST(Dop853, RejectsAStepThatMeetsANaN) {
+  struct UpToOne {
+    long* evaluations;
+    void operator()(const std::array<double, 1>&, std::array<double, 1>& dy, double t) const {
+      ++*evaluations;
+      dy[0] = t <= 1.0 ? std::cos(t) : std::numeric_limits<double>::quiet_NaN();
+    }
+  };
+  Dop853<1>::Settings s;
+  s.absolute_tolerance = s.relative_tolerance = 1e-6;
+  Dop853<1> stepper(s);
+  long n = 0;
+  UpToOne f{&n};
+  stepper.initialize(f, {0.0}, 0.0, 10.0);
+  EXPECT_EQ(stepper.do_step(f, 20.0), 3);
+  EXPECT_DOUBLE_EQ(stepper.current_time(), 10.0 / 27.0);
+  EXPECT_NEAR(stepper.current_state()[0], std::sin(10.0 / 27.0), 1e-12);
 }

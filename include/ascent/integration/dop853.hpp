@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "ascent/integration/step_control.hpp"
 
@@ -236,10 +237,11 @@ class Dop853 : public StepEnds<N> {
       worst5 = worse_error_ratio(worst5, h * e5, scale);
       worst3 = worse_error_ratio(worst3, h * e3, scale);
     }
-    // NOTE: 0 where both estimates vanish; infinite (rejected) where either is not finite.
+    // NOTE: a state the models cannot evaluate (NaN, counted infinite) is rejected; 0 where both
+    // estimates vanish.
+    if (!std::isfinite(worst5 + worst3)) return std::numeric_limits<double>::infinity();
     const double denominator = std::sqrt(worst5 * worst5 + 0.01 * worst3 * worst3);
-    const double worst = denominator == 0.0 ? 0.0 : worst5 * worst5 / denominator;
-    return worst;
+    return denominator == 0.0 ? 0.0 : worst5 * worst5 / denominator;
   }
 
   // The three more stages of the accepted step and the interpolant's coefficients r₀…r₆.
