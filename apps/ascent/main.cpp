@@ -24,6 +24,7 @@
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/io/output.hpp"
+#include "ascent/io/result_file.hpp"
 #include "ascent/montecarlo/study.hpp"
 #include "ascent/simulation/simulation.hpp"
 #include "ascent/verification/suite.hpp"
@@ -127,39 +128,44 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
   // Everything the file says is checked before anything is written.
   const ascent::MissionSettings mission = ascent::io::read_mission(mission_file);
   if (out_dir.empty()) out_dir = mission_file.stem();
-  fs::create_directories(out_dir);
+  ascent::io::create_output_folder(out_dir);
+  // NOTE: held to the end, plots included: a second run into the folder is refused, not mixed in.
+  const ascent::io::FolderLock lock(out_dir);
+  for (const char* name : kResultFiles) ascent::io::refuse_link(out_dir / name);
   // NOTE: an earlier run's results go before this run writes anything, so that a run that fails
   // leaves none of them to pass for its own. Removing them first is also cheaper than replacing
   // them: on ext4, a file renamed over one that exists (or one truncated) is written to disk at
   // once (auto_da_alloc), which took 1.4–5 ms of a 17 ms run; the removal takes 0.3–0.5 ms. A file
   // that cannot be removed is reported when it is written.
-  for (const char* name : kResultFiles) {
-    std::error_code reported_later;
-    fs::remove(out_dir / name, reported_later);
-  }
-  // NOTE: the time history streams into a .part file, renamed only when the flight completes, so an
+  const auto remove_results = [&] {
+    for (const char* name : kResultFiles) {
+      std::error_code reported_later;
+      fs::remove(out_dir / name, reported_later);
+    }
+  };
+  remove_results();
+  // NOTE: each file is written under a temporary name and renamed when complete
+  // (io/result_file.hpp): the time history is renamed only when the flight completes, so an
   // interrupted or failed run never leaves something that looks like a finished result.
-  const fs::path part = out_dir / "trajectory.csv.part";
   const double interval = mission.output.interval_s;
   const std::size_t expected =
       interval > 0.0
           ? static_cast<std::size_t>(std::min(mission.end.max_time_s / interval + 2.0, 1e6))
           : 0;
-  TrajectoryRecorder recorder(part, expected);
+  TrajectoryRecorder recorder(out_dir / "trajectory.csv", expected);
   const ascent::FlightResult result = ascent::simulate(mission, &recorder);
-  // NOTE: the other files are written while trajectory.csv is still being formatted.
-  ascent::io::write_events_csv(out_dir / "events.csv", result.events);
-  ascent::io::write_summary_json(out_dir / "summary.json", mission, result);
-  ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, recorder.track(),
-                                     result.events);
   try {
+    // NOTE: the other files are written while trajectory.csv is still being formatted.
+    ascent::io::write_events_csv(out_dir / "events.csv", result.events);
+    ascent::io::write_summary_json(out_dir / "summary.json", mission, result);
+    ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, recorder.track(),
+                                       result.events);
     recorder.close();
   } catch (...) {
-    // NOTE: no partial result: without its time history the others are not left behind either.
-    for (const char* name : kResultFiles) fs::remove(out_dir / name);
+    // NOTE: no partial result: without one of them the others are not left behind either.
+    remove_results();
     throw;
   }
-  fs::rename(part, out_dir / "trajectory.csv");
   std::cout << ascent::io::format_summary_text(mission, result);
   std::cout << "results: " << out_dir.string()
             << "/ (trajectory.csv, events.csv, summary.json, ground_track.kml)\n";

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "ascent/io/input_error.hpp"
 #include "ascent/io/text_file.hpp"
 
 namespace ascent::io {
@@ -55,7 +56,7 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
-std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string in_quotes(std::string_view s) { return quoted_input(s); }
 
 std::string strip_quotes(std::string_view s) {
   if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = trim(s.substr(1, s.size() - 2));

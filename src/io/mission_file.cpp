@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <initializer_list>
 #include <iterator>
 #include <limits>
@@ -36,8 +37,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // ---------------------------------------------------------------------------------------------
 // Words and messages
 
-std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
-std::string in_double_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string in_quotes(std::string_view s) { return quoted_input(s); }
+std::string in_double_quotes(std::string_view s) { return quoted_input(s, '"'); }
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -497,16 +498,10 @@ class Table {
     const fs::path path = source_->resolve(std::string(*name));
     const std::string what =
         "cannot open data file " + in_quotes(*name) + " named by " + in_quotes(key);
-    switch (why_unreadable(path)) {
-      case Unreadable::missing:
-        fail_at(key, what + ": no such file (paths are relative to the mission file's folder)");
-      case Unreadable::directory:
-        fail_at(key, what + ": it is a directory");
-      case Unreadable::denied:
-        fail_at(key, what + ": not readable");
-      case Unreadable::no:
-        break;
-    }
+    const Unreadable why = why_unreadable(path);
+    if (why == Unreadable::missing)
+      fail_at(key, what + ": no such file (paths are relative to the mission file's folder)");
+    if (why != Unreadable::no) fail_at(key, what + ": " + unreadable_text(path, why));
     if (source_->cache() != nullptr) source_->cache()->mark_checked(*name, path);
     return path;
   }
@@ -921,11 +916,21 @@ void read_wind(Table& root, MissionSettings& m) {
   t->finish("model", name);
 }
 
-Geodetic read_geodetic(Table& t) {
+/// Where a free flight may start: above the planet's centre (its polar radius below the
+/// ellipsoid; on a flat planet, no deeper than that of the Earth) and within 1e9 m, some 2.6 times
+/// the Moon's distance.
+Range start_heights(const Planet& planet) {
+  const double centre = planet.is_flat() ? earth_wgs84().polar_radius_m() : planet.polar_radius_m();
+  return {-centre, 1e9, true, false};
+}
+/// A launch site's height above the ellipsoid: the ground, from 10 km below to 100 km above.
+const Range kLaunchHeight = closed(-1e4, 1e5);
+
+Geodetic read_geodetic(Table& t, const Planet& planet) {
   Geodetic g;
   g.latitude_rad = t.required_angle("latitude_deg", kLatitude);
   g.longitude_rad = t.required_angle("longitude_deg", kLongitude);
-  g.height_m = t.required_number("height_m");
+  g.height_m = t.required_number("height_m", start_heights(planet));
   return g;
 }
 
@@ -933,7 +938,7 @@ void read_launch(Table& t, MissionSettings& m) {
   LaunchSite l;
   l.site.latitude_rad = t.required_angle("latitude_deg", kLatitude);
   l.site.longitude_rad = t.required_angle("longitude_deg", kLongitude);
-  l.site.height_m = t.number_or("height_m", 0.0);
+  l.site.height_m = t.number_or("height_m", 0.0, kLaunchHeight);
   l.rail_length_m = t.number_or("rail_length_m", 0.0, kNonNegative);
   l.rail_elevation_rad = t.angle_or("rail_elevation_deg", 90.0, {0.0, 90.0, true, false});
   l.rail_azimuth_rad = t.angle_or("rail_azimuth_deg", 0.0, kAzimuth);
@@ -970,11 +975,11 @@ void read_free_start(Table& t, MissionSettings& m) {
   const Planet& planet = m.planet;
   switch (kind) {
     case Kind::geodetic_ned:
-      f.position = read_geodetic(t);
+      f.position = read_geodetic(t, planet);
       f.v_rel_ned_m_s = t.vector3("velocity_ned_m_s").value_or(Vec3::Zero());
       break;
     case Kind::speed_azimuth_elevation: {
-      f.position = read_geodetic(t);
+      f.position = read_geodetic(t, planet);
       const double v = t.required_number("speed_m_s", kNonNegative);
       const double A = t.required_angle("azimuth_deg", kAzimuth);
       const double phi = t.required_angle("elevation_deg", kElevation);
@@ -1196,6 +1201,90 @@ ParachuteSettings read_parachute(Table& t, std::size_t index) {
   return p;
 }
 
+// ---- missions that cannot fly, refused before flying
+
+std::string three_digits(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+/// The mass left once every propellant is burnt and every part dropped (the last stage's structure,
+/// its units' dry mass that stays on, the payload) must be positive: the equations of motion divide
+/// by it. Throws DomainError.
+void check_final_mass(const VehicleSettings& v) {
+  const StageSettings& last = v.stages.back();
+  double mass = v.payload_mass_kg + last.structure_mass_kg;
+  for (const PropulsionUnitSettings& u : last.units)
+    if (!u.jettison_at_burnout)
+      mass += std::visit([](const auto& model) { return model.dry_mass_kg; }, u.model);
+  if (!(mass > 0.0))
+    throw DomainError("the vehicle's mass after its last burnout would be " + three_digits(mass) +
+                      " kg (payload, the last stage's structure and its motors' dry mass): it "
+                      "must be > 0 kg; give the stage a structure_mass_kg or its motors a "
+                      "dry_mass_kg");
+}
+
+/// A vehicle launched from a rail must leave it: somewhere in the first stage's burn, thrust must
+/// exceed the weight along the rail, m g sin(elevation), g = GM / (a + h)² at the site (the
+/// flat planet's own g), thrust at the site's ambient pressure. Thrust and mass are sampled at
+/// every node of the units' thrust curves and 16 points between. Throws DomainError.
+void check_lift_off(const MissionSettings& m) {
+  const StageSettings& first = m.vehicle.stages.front();
+  if (first.units.empty()) return;  // an unpowered vehicle on a rail: nothing to compare
+  std::vector<PropulsionUnit> units;
+  std::vector<double> times{0.0};
+  double end = 0.0;
+  for (const PropulsionUnitSettings& settings : first.units) {
+    const PropulsionUnit& u = units.emplace_back(settings);
+    const double start = first.ignition_delay_s + u.ignition_delay();
+    for (const double tau : u.breakpoints()) times.push_back(start + tau);
+    times.push_back(start);
+    times.push_back(start + u.burn_time());
+    end = std::max(end, start + u.burn_time());
+  }
+  std::sort(times.begin(), times.end());
+  const Planet& planet = m.planet;
+  const double height = m.launch->site.height_m;
+  const double g = planet.is_flat()
+                       ? planet.surface_gravity_m_s2
+                       : planet.gm_m3_s2 / std::pow(planet.equatorial_radius_m + height, 2);
+  const double pressure = m.atmosphere.at(height).pressure_Pa;
+  const double launch_mass = m.vehicle.launch_mass();
+  double best = -1.0, best_time = 0.0;
+  const auto at = [&](double t) {
+    double thrust = 0.0, mass = launch_mass;
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      const double tau = t - first.ignition_delay_s - units[i].ignition_delay();
+      if (tau < 0.0) continue;
+      mass -= units[i].propellant_consumed(tau);
+      if (tau <= units[i].burn_time()) thrust += units[i].thrust(tau, pressure);
+    }
+    const double ratio = thrust / (mass * g);
+    if (ratio > best) {
+      best = ratio;
+      best_time = t;
+    }
+  };
+  constexpr int kBetween = 16;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    at(times[k]);
+    if (k + 1 < times.size() && times[k + 1] > times[k])
+      for (int j = 1; j < kBetween; ++j) at(times[k] + (times[k + 1] - times[k]) * j / kBetween);
+  }
+  const double elevation = m.launch->rail_elevation_rad;
+  const double needed = elevation >= 0.5 * kPi ? 1.0 : std::sin(elevation);
+  if (best > needed) return;
+  std::string message = "the vehicle never lifts off: thrust-to-weight at most " +
+                        three_digits(best) + " at t = " + three_digits(best_time) +
+                        " s, in the first stage's burn (0 to " + three_digits(end) +
+                        " s); it must exceed ";
+  message += elevation >= 0.5 * kPi ? std::string("1")
+                                    : three_digits(needed) + " (sin of the rail's elevation, " +
+                                          three_digits(elevation * kRadToDeg) + " deg)";
+  throw DomainError(message);
+}
+
 void read_vehicle(Table& root, MissionSettings& m) {
   Table t = root.required_table("vehicle",
                                 {"name", "payload_mass_kg", "fairing", "stages", "parachutes"});
@@ -1224,6 +1313,8 @@ void read_vehicle(Table& root, MissionSettings& m) {
   for (std::size_t i = 0; i < chutes.size(); ++i)
     v.parachutes.push_back(read_parachute(chutes[i], i));
   guarded(root.source(), t.location(), [&] { v.validate(); });
+  guarded(root.source(), stages.back().location(), [&] { check_final_mass(v); });
+  if (m.launch) guarded(root.source(), stages.front().location(), [&] { check_lift_off(m); });
   t.finish();
 }
 
@@ -1361,14 +1452,41 @@ void read_end(Table& root, MissionSettings& m) {
   t->finish("insertion", name);
 }
 
+/// The most trajectory samples a mission may ask for unless [output] max_samples raises it:
+/// 5 million, some 3 GB of trajectory.csv (docs/mission-file.md).
+constexpr double kDefaultMaxSamples = 5e6;
+
+/// Refuses a time history larger than the limit, estimated as max_time_s / interval_s + 1 samples
+/// (a flight may end sooner, at impact: the estimate is what it may reach). At `at`.
+void check_output_size(Table& root, std::optional<Table>& t, const MissionSettings& m,
+                       double limit) {
+  const OutputSettings& o = m.output;
+  if (!o.record_trajectory || !(o.interval_s > 0.0)) return;
+  const double estimate = std::floor(m.end.max_time_s / o.interval_s) + 1.0;
+  if (estimate <= limit) return;
+  const std::string message =
+      "the trajectory would hold up to " + three_digits(estimate) +
+      " samples (max_time_s = " + format_number(m.end.max_time_s) +
+      " s / interval_s = " + format_number(o.interval_s) + " s), more than the limit of " +
+      std::to_string(static_cast<long long>(limit)) +
+      ": set a larger interval_s, a smaller max_time_s in [end], or raise max_samples in [output]";
+  if (t && t->has("interval_s")) t->fail_at("interval_s", message);
+  if (t) root.source().fail(t->location(), message);
+  root.source().fail(Location{1, 1}, message);
+}
+
 void read_output(Table& root, MissionSettings& m) {
   std::optional<Table> t =
-      root.table("output", {"interval_s", "record_trajectory", "record_events"});
-  if (!t) return;
-  m.output.interval_s = t->number_or("interval_s", m.output.interval_s, kNonNegative);
-  m.output.record_trajectory = t->boolean_or("record_trajectory", m.output.record_trajectory);
-  m.output.record_events = t->boolean_or("record_events", m.output.record_events);
-  t->finish();
+      root.table("output", {"interval_s", "record_trajectory", "record_events", "max_samples"});
+  double limit = kDefaultMaxSamples;
+  if (t) {
+    m.output.interval_s = t->number_or("interval_s", m.output.interval_s, kNonNegative);
+    m.output.record_trajectory = t->boolean_or("record_trajectory", m.output.record_trajectory);
+    m.output.record_events = t->boolean_or("record_events", m.output.record_events);
+    limit = t->number_or("max_samples", limit, {1.0, 1e12, false, false});
+  }
+  check_output_size(root, t, m, limit);
+  if (t) t->finish();
 }
 
 toml::table parse_document(const Source& source) {

@@ -37,8 +37,9 @@ void append_fixed(std::string& out, double value, int decimals) {
   // 2^43 the product's rounding error is under 1e-3 of the last digit's unit, so rounding it
   // instead differs only for values that close to a halfway point.
   if (!(scaled < 0x1p43)) {  // also NaN and the infinities
-    if (std::isnan(value)) {
-      out += "nan";
+    // NOTE: from kLongestFixed on, printf's hundreds of digits would tell nothing more.
+    if (std::isnan(value) || !(std::abs(value) < kLongestFixed)) {
+      append_number(out, value);
       return;
     }
     char buffer[352];  // NOTE: DBL_MAX in fixed notation with 9 decimals fits
@@ -64,6 +65,39 @@ void append_fixed(std::string& out, double value, int decimals) {
     p += decimals;
   }
   out.append(buffer, p);
+}
+
+std::string shorten_long_numbers(std::string text) {
+  std::string out;
+  std::size_t i = 0, copied = 0;
+  const auto digit = [&](std::size_t k) {
+    return k < text.size() && text[k] >= '0' && text[k] <= '9';
+  };
+  while (i < text.size()) {
+    if (!digit(i) || (i > 0 && (digit(i - 1) || text[i - 1] == '.'))) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (digit(end)) ++end;
+    if (end - i <= 17) {
+      i = end;
+      continue;
+    }
+    const std::size_t begin = i > 0 && text[i - 1] == '-' ? i - 1 : i;
+    if (end < text.size() && text[end] == '.') {
+      ++end;
+      while (digit(end)) ++end;
+    }
+    double value = 0.0;
+    std::from_chars(text.data() + begin, text.data() + end, value);
+    out.append(text, copied, begin - copied);
+    append_number(out, value);
+    copied = i = end;
+  }
+  if (copied == 0) return text;
+  out.append(text, copied, std::string::npos);
+  return out;
 }
 
 }  // namespace ascent::io

@@ -1,9 +1,11 @@
 #include "ascent/io/output.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdarg>
+#include <cstring>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,6 +13,7 @@
 #include <utility>
 
 #include "ascent/io/number_text.hpp"
+#include "ascent/io/result_file.hpp"
 
 namespace ascent::io {
 namespace {
@@ -90,23 +93,17 @@ void append_header(std::string& out, const std::vector<std::string>& columns) {
   out += '\n';
 }
 
-[[noreturn]] void cannot_write(const std::filesystem::path& file) {
-  throw InputError(file, 0, 0, "cannot write file: " + file.string());
-}
-
-/// Writes a file (truncating it), whole or piece by piece: text() collects the next piece, written
-/// out by write_if_full() once it holds kPiece characters, so that a long file passes through one
-/// small buffer, and by close(). Throws InputError on any failure.
+/// Writes a file (under a temporary name, renamed when complete: io/result_file.hpp), whole or
+/// piece by piece: text() collects the next piece, written out by write_if_full() once it holds
+/// kPiece characters, so that a long file passes through one small buffer, and by close(). Throws
+/// InputError on any failure.
 /// NOTE: a whole file built in memory first touches a page per 4 KiB, at about 11 µs a fault on
 /// the virtual machine the benchmarks ran on (the ground track's 140 KB took 1.2 ms).
 class PieceWriter {
  public:
   static constexpr std::size_t kPiece = 1 << 15;
 
-  explicit PieceWriter(const std::filesystem::path& file)
-      : file_(file), out_(std::fopen(file.c_str(), "wb")) {
-    if (!out_) cannot_write(file_);
-  }
+  explicit PieceWriter(const std::filesystem::path& file) : out_(file) {}
   std::string& text() { return text_; }
   /// Writes the piece out once it is long enough.
   void write_if_full() {
@@ -114,18 +111,16 @@ class PieceWriter {
   }
   void close() {
     write();
-    std::FILE* f = out_.release();
-    if (std::fclose(f) != 0) cannot_write(file_);
+    out_.commit();
   }
 
  private:
   void write() {
-    if (std::fwrite(text_.data(), 1, text_.size(), out_.get()) != text_.size()) cannot_write(file_);
+    out_.write(text_.data(), text_.size());
     text_.clear();
   }
 
-  std::filesystem::path file_;
-  std::unique_ptr<std::FILE, FileCloser> out_;
+  ResultFile out_;
   std::string text_;
 };
 
@@ -147,13 +142,14 @@ std::string format(const char* fmt, ...) {
   va_end(args);
   if (n < 0) return {};
   if (static_cast<std::size_t>(n) < sizeof buffer)
-    return std::string(buffer, static_cast<std::size_t>(n));
+    return shorten_long_numbers(std::string(buffer, static_cast<std::size_t>(n)));
   std::string big(static_cast<std::size_t>(n) + 1, '\0');
   va_start(args, fmt);
   std::vsnprintf(big.data(), big.size(), fmt, args);
   va_end(args);
   big.resize(static_cast<std::size_t>(n));
-  return big;
+  // NOTE: "%.3f" writes 1e300 kg as 301 digits: such numbers are shortened (io/number_text.hpp).
+  return shorten_long_numbers(std::move(big));
 }
 
 std::string xml_escape(const std::string& text) {
@@ -280,33 +276,33 @@ const std::vector<std::string>& trajectory_columns() {
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::filesystem::path& file)
-    : file_(file), out_(std::fopen(file.c_str(), "wb")) {
-  if (!out_) cannot_write(file_);
-  std::setvbuf(out_.get(), buffer_.data(), _IOFBF, buffer_.size());
+    : out_(std::make_unique<ResultFile>(file)) {
+  std::setvbuf(out_->stream(), buffer_.data(), _IOFBF, buffer_.size());
   line_.reserve(1024);
   append_header(line_, trajectory_columns());
-  if (std::fwrite(line_.data(), 1, line_.size(), out_.get()) != line_.size()) fail();
-  if (std::fflush(out_.get()) != 0) fail();
+  out_->write(line_.data(), line_.size());
+  if (std::fflush(out_->stream()) != 0) fail();
 }
 
-TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;  // fclose flushes what is buffered
+TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;  // removes the unfinished file
 
-void TrajectoryCsvWriter::fail() const { cannot_write(file_); }
+void TrajectoryCsvWriter::fail() const { out_->fail(std::strerror(errno)); }
+
+const std::filesystem::path& TrajectoryCsvWriter::partial_file() const { return out_->temporary(); }
 
 void TrajectoryCsvWriter::on_sample(const Sample& s) {
-  if (!out_) fail();
+  if (closed_) throw InputError(out_->file(), 0, 0, "cannot write file: it is closed");
   line_.clear();
   append_sample(line_, s);
   line_ += '\n';
-  if (std::fwrite(line_.data(), 1, line_.size(), out_.get()) != line_.size()) fail();
-  if (++rows_ % kFlushRows == 0 && std::fflush(out_.get()) != 0) fail();
+  out_->write(line_.data(), line_.size());
+  if (++rows_ % kFlushRows == 0 && std::fflush(out_->stream()) != 0) fail();
 }
 
 void TrajectoryCsvWriter::close() {
-  if (!out_) return;
-  std::FILE* f = out_.release();
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok) fail();
+  if (closed_) return;
+  closed_ = true;
+  out_->commit();
 }
 
 void write_trajectory_csv(const std::filesystem::path& file, const std::vector<Sample>& samples) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "ascent/io/input_error.hpp"
 #include "ascent/io/number_text.hpp"
 #include "ascent/io/text_file.hpp"
 
@@ -53,7 +54,7 @@ int column_after(const std::vector<Field>& fields) {
   return last.column + static_cast<int>(last.text.size());
 }
 
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string quoted(std::string_view s) { return quoted_input(s); }
 
 // Parses a whole field as a finite double, or throws InputError at the field saying what was
 // wrong. `what` names the quantity ("time_s", "header field diameter_mm").

@@ -310,7 +310,7 @@ std::optional<Row> parse_row(std::string_view text, std::size_t inputs, bool kee
 std::vector<Row> read_rows(const fs::path& file, const std::string& header, std::size_t inputs,
                            const std::vector<long>* expected, std::size_t& kept_bytes,
                            bool keep_lines = false) {
-  const std::string text = io::read_text_file(file);
+  const std::string text = io::read_text_file(file, "file", io::kNoSizeLimit);
   if (text.compare(0, header.size(), header) != 0)
     throw std::runtime_error(file.string() + ": the header does not match this study's columns");
   std::vector<Row> rows;

@@ -1,14 +1,19 @@
 // The command line as a user meets it: exit statuses, one-line errors, and no result files after a
 // bad input.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "ascent/io/mission_file.hpp"
 
@@ -187,4 +192,92 @@ TEST(Cli, MonteCarloWritesItsStudy) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"samples.csv", "statistics.json", "dispersion.kml"})
     EXPECT_TRUE(fs::exists(work / "mc" / f)) << f;
+}
+
+// ---- reliability (issue 18): links, locks, full disks, bad options, changed missions -----------
+
+namespace {
+
+const std::string kCalisto = "\"" + std::string(ASCENT_EXAMPLES_DIR) + "/calisto.toml\"";
+
+// The names in `dir`, sorted.
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Holds the lock of `dir` as another ascent run would (an exclusive flock on DIR/.ascent.lock).
+struct HeldLock {
+  explicit HeldLock(const fs::path& dir) {
+    fs::create_directories(dir);
+    fd = ::open((dir / ".ascent.lock").c_str(), O_RDWR | O_CREAT, 0666);
+    EXPECT_GE(fd, 0);
+    EXPECT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  }
+  ~HeldLock() { ::close(fd); }
+  int fd = -1;
+};
+
+}  // namespace
+
+// Before: a link planted as OUT/summary.json was followed and the summary written into its target.
+TEST(Cli, RunRefusesASymbolicLinkInItsOutputFolder) {
+  const fs::path work = scratch("links");
+  fs::create_directories(work / "out");
+  std::ofstream(work / "victim.txt") << "precious\n";
+  fs::create_symlink(work / "victim.txt", work / "out" / "summary.json");
+  const Outcome r = run_cli("run " + kCalisto + " --out out", work);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "out/summary.json: error: is a symbolic link: ascent never writes through one "
+            "(remove it, or choose another output folder)\n");
+  EXPECT_EQ(slurp(work / "victim.txt"), "precious\n");
+  EXPECT_TRUE(fs::is_symlink(work / "out" / "summary.json"));
+  EXPECT_FALSE(fs::exists(work / "out" / "trajectory.csv"));
+  // Before: the time history was streamed into OUT/trajectory.csv.part opened with fopen "wb",
+  // through a link planted there: the victim was overwritten. Temporary names are now the run's
+  // own, created with O_EXCL | O_NOFOLLOW.
+  fs::remove(work / "out" / "summary.json");
+  fs::create_symlink(work / "victim.txt", work / "out" / "trajectory.csv.part");
+  ASSERT_EQ(run_cli("run " + kCalisto + " --out out", work).status, 0);
+  EXPECT_EQ(slurp(work / "victim.txt"), "precious\n");
+  EXPECT_EQ(slurp(work / "out" / "trajectory.csv").rfind("time_s,stage,", 0), 0u);
+}
+
+// Before: two runs into one folder both exited 0 and mixed their files.
+TEST(Cli, ASecondRunIntoAFolderInUseIsRefused) {
+  const fs::path work = scratch("lock");
+  {
+    const HeldLock held(work / "out");
+    const Outcome r = run_cli("run " + kCalisto + " --out out", work);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err,
+              "out: error: the output folder is in use by another ascent run (it holds the "
+              "lock out/.ascent.lock): wait for that run to end, or choose another output "
+              "folder\n");
+    EXPECT_EQ(entries(work / "out"), std::vector<std::string>{".ascent.lock"});
+  }
+  // Once the lock is released, the run goes ahead.
+  EXPECT_EQ(run_cli("run " + kCalisto + " --out out", work).status, 0);
+}
+
+// Before: on a full disk `run` exited 2 but left an empty summary.json and a .part file.
+TEST(Cli, AFullDiskLeavesNoHalfWrittenFile) {
+  const fs::path work = scratch("full");
+  fs::create_directories(work / "small");
+  // 200 KiB: room for events.csv, summary.json and ground_track.kml, not the 1.8 MB trajectory.
+  const std::string mount =
+      "mount -t tmpfs -o size=200k tmpfs \"" + (work / "small").string() + "\" 2>/dev/null";
+  if (std::system(mount.c_str()) != 0) GTEST_SKIP() << "cannot mount a small tmpfs (not root)";
+  const Outcome r = run_cli("run " + kCalisto + " --out small", work);
+  const std::vector<std::string> left = entries(work / "small");
+  std::system(("umount \"" + (work / "small").string() + "\"").c_str());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("trajectory.csv: error: cannot write file: small/trajectory.csv (No space "
+                       "left on device)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(left, std::vector<std::string>{".ascent.lock"});  // no result, no temporary
 }

@@ -884,6 +884,30 @@ const ErrorCase kErrorCases[] = {
      "not greater than 2000 on line 3"},
     {"wind_file_missing_column.toml",
      "@/data/wind.csv:1: error: missing required column 'north_m_s' (found: height_m, east_m_s)"},
+    // reliability (issue 18); before, each of these read without an error
+    {"data_file_is_a_device.toml",  // before: /dev/zero was read without end
+     "@/data_file_is_a_device.toml:14:11: error: cannot open data file '/dev/zero' named by "
+     "'cd_file': not a regular file but a character device"},
+    {"quoted_input_is_cut.toml",  // before: the 5001 characters were quoted whole
+     "@/data/long_field_drag.csv:3:5: error: expected a number, found "
+     "'777777777777777777777777777777777777777777777777...' (5001 characters)"},
+    // missions that cannot fly, refused before flying
+    {"never_lifts_off.toml",  // before: sat on the pad for max_time_s and exited 0
+     "@/never_lifts_off.toml:10:1: error: the vehicle never lifts off: thrust-to-weight at most "
+     "0.972 at t = 61.3 s, in the first stage's burn (0 to 61.3 s); it must exceed 1"},
+    {"zero_mass_at_burnout.toml",  // before: "step size underflow" in flight
+     "@/zero_mass_at_burnout.toml:9:1: error: the vehicle's mass after its last burnout would be 0 "
+     "kg (payload, the last stage's structure and its motors' dry mass): it must be > 0 kg; give "
+     "the stage a structure_mass_kg or its motors a dry_mass_kg"},
+    {"launch_below_centre.toml",  // before: flew and exited 0
+     "@/launch_below_centre.toml:4:12: error: 'height_m' must be in [-10000, 1e+05], found -1e+07"},
+    {"start_below_centre.toml",
+     "@/start_below_centre.toml:5:12: error: 'height_m' must be in (-6356752.314245179, 1e+09], "
+     "found -7e+06"},
+    {"too_many_samples.toml",  // before: filled the disk, 1 GB in 20 s
+     "@/too_many_samples.toml:17:14: error: the trajectory would hold up to 1e+13 samples "
+     "(max_time_s = 1e+12 s / interval_s = 0.1 s), more than the limit of 5000000: set a larger "
+     "interval_s, a smaller max_time_s in [end], or raise max_samples in [output]"},
 };
 
 class MissionFileCorpus : public ::testing::TestWithParam<ErrorCase> {};

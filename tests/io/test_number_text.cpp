@@ -112,10 +112,13 @@ TEST(NumberText, FixedSignsAsPrintf) {
 
 TEST(NumberText, FixedBeyondTheFastPathIsExact) {
   // From 2^43 on the scaled value is written by std::to_chars, digit for digit as printf.
-  for (const double v : {0x1p43, 1e13, -1e13, 1e300, 6.02214076e23, 123456789012.345678,
-                         std::numeric_limits<double>::max()})
+  for (const double v : {0x1p43, 1e13, -1e13, 9.9e16, 123456789012.345678})
     for (int decimals : {0, 3, 9})
       EXPECT_EQ(fixed(v, decimals), printf_fixed(v, decimals)) << v << " " << decimals;
+  // From 1e17 on, the shortest form, not hundreds of digits (before: 1e300 as 301 digits).
+  EXPECT_EQ(fixed(1e300, 3), "1e+300");
+  EXPECT_EQ(fixed(-6.02214076e23, 9), "-6.02214076e+23");
+  EXPECT_EQ(fixed(std::numeric_limits<double>::max(), 0), "1.7976931348623157e+308");
   // Just below the threshold the fast path still agrees.
   EXPECT_EQ(fixed(8796.093022207, 9), printf_fixed(8796.093022207, 9));
 }
@@ -127,6 +130,15 @@ TEST(NumberText, FixedNonFiniteAndDecimalsOutOfRange) {
   EXPECT_EQ(fixed(-std::numeric_limits<double>::infinity(), 9), "-inf");
   EXPECT_THROW(fixed(1.0, -1), std::invalid_argument);
   EXPECT_THROW(fixed(1.0, 10), std::invalid_argument);
+}
+
+TEST(NumberText, LongNumbersInTextAreShortened) {
+  // Before: the summary printed a 1e300 kg burnout mass with "%.3f", 301 digits and 3 decimals.
+  char text[400];
+  std::snprintf(text, sizeof text, "mass %.3f kg, %.1f m, %.2f", 1e300, 1234.5, -1e20);
+  EXPECT_EQ(shorten_long_numbers(text), "mass 1e+300 kg, 1234.5 m, -1e+20");
+  EXPECT_EQ(shorten_long_numbers("12345678901234567 and 0.123456789012345678901"),
+            "12345678901234567 and 0.123456789012345678901");  // 17 digits, and decimals, kept
 }
 
 }  // namespace

@@ -390,11 +390,13 @@ TEST_F(OutputFiles, TrajectoryCsvHeaderRowsAndValuesRoundTrip) {
 TEST_F(OutputFiles, TrajectoryCsvWriterFlushesPeriodically) {
   // An interrupted run keeps what was written: after kFlushRows + 1 rows, without close(), the
   // file already holds at least kFlushRows complete rows.
+  // NOTE: they go to a temporary file, renamed to its name by close().
   const fs::path p = *dir_ / "partial.csv";
   TrajectoryCsvWriter writer(p);
   for (long i = 0; i <= TrajectoryCsvWriter::kFlushRows; ++i)
     writer.on_sample(memory_->trajectory[static_cast<std::size_t>(i)]);
-  const auto rows = read_csv(p);
+  EXPECT_FALSE(fs::exists(p));
+  const auto rows = read_csv(writer.partial_file());
   EXPECT_GE(static_cast<long>(rows.size()) - 1, TrajectoryCsvWriter::kFlushRows);
   for (std::size_t i = 1; i < rows.size(); ++i)
     EXPECT_EQ(rows[i].size(), kDocumentedColumns.size());
@@ -698,7 +700,7 @@ TEST_F(OutputFiles, SummaryTextHasTheNumbersWithUnits) {
 
 TEST_F(OutputFiles, CannotWriteThrowsInputError) {
   const fs::path p = *dir_ / "no such folder" / "trajectory.csv";
-  const std::string message = "cannot write file: " + p.string();
+  const std::string message = "cannot write file: " + p.string() + " (No such file or directory)";
   const auto expect_error = [&](auto&& write) {
     try {
       write();

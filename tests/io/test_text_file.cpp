@@ -3,6 +3,7 @@
 #include "ascent/io/text_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,46 @@ TEST_F(TextFile, NamesTheKindOfFileItCannotOpen) {
   std::string line;
   EXPECT_TRUE(std::getline(in, line));
   EXPECT_EQ(line, "x");
+}
+
+TEST_F(TextFile, ReadsOnlyRegularFilesAndSaysWhatElseItFound) {
+  // Before: /dev/zero read without end (2 GB in 8 s), a FIFO blocked forever, a loop of links
+  // said "no such file".
+  EXPECT_EQ(message_of("/dev/zero", "file"),
+            "cannot open file: not a regular file but a character device");
+  const fs::path fifo = dir_ / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(message_of(fifo, "data file"), "cannot open data file: not a regular file but a FIFO");
+  fs::create_symlink(dir_ / "b", dir_ / "a");
+  fs::create_symlink(dir_ / "a", dir_ / "b");
+  EXPECT_EQ(message_of(dir_ / "a", "mission file"),
+            "cannot open mission file: a loop of symbolic links");
+  using ascent::io::Unreadable;
+  EXPECT_EQ(ascent::io::why_unreadable(fifo), Unreadable::not_regular);
+  EXPECT_EQ(ascent::io::why_unreadable(dir_ / "a"), Unreadable::link_loop);
+  // A link to a regular file is followed.
+  fs::create_symlink(write("target.csv", "x\n"), dir_ / "link.csv");
+  EXPECT_EQ(ascent::io::read_text_file(dir_ / "link.csv"), "x\n");
+}
+
+TEST_F(TextFile, RefusesAFileAboveTheSizeLimit) {
+  // Before: any size was read whole into memory.
+  const fs::path big = write("big.toml", "");
+  fs::resize_file(big, ascent::io::kMaxInputBytes + 1);  // sparse: no disk used
+  EXPECT_EQ(message_of(big, "mission file"),
+            "cannot open mission file: larger than the 64 MiB limit for input files (67108865 "
+            "bytes)");
+  EXPECT_EQ(ascent::io::why_unreadable(big), ascent::io::Unreadable::too_large);
+  const fs::path small = write("small.csv", "0123456789A");
+  try {
+    (void)ascent::io::read_text_file(small, "file", 10);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(),
+              "cannot open file: larger than the 10 bytes limit for input files (11 "
+              "bytes)");
+  }
+  EXPECT_EQ(ascent::io::read_text_file(small, "file", 11), "0123456789A");
 }
 
 }  // namespace

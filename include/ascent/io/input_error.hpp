@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace ascent::io {
 
@@ -44,5 +45,19 @@ class InputError : public std::runtime_error {
   int column_;
   std::string message_;
 };
+
+/// The most characters of a user's input a message quotes (quoted_input).
+inline constexpr std::size_t kQuotedInputLength = 48;
+
+/// `text` between `quote` characters for a message, cut to kQuotedInputLength bytes (never inside
+/// a UTF-8 character) with "..." and the full length after it when longer: a 10 MB number in a
+/// file is quoted as its first characters, not whole.
+inline std::string quoted_input(std::string_view text, char quote = '\'') {
+  if (text.size() <= kQuotedInputLength) return quote + std::string(text) + quote;
+  std::size_t n = kQuotedInputLength;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return quote + std::string(text.substr(0, n)) + "..." + quote + " (" +
+         std::to_string(text.size()) + " characters)";
+}
 
 }  // namespace ascent::io

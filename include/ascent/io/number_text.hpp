@@ -25,7 +25,16 @@ std::string format_number(double value);
 /// Accuracy: equal to printf's text except in the last digit, by one unit, for a value within
 /// 2⁻⁵³·|value·10^decimals| units of that digit of a halfway point (the scaled product's rounding;
 /// under 1e-3 of a unit wherever the fast path applies). Values whose scaled magnitude reaches
-/// 2⁴³ (8.8e12) are written exactly by std::to_chars.
+/// 2⁴³ (8.8e12) are written exactly by std::to_chars; those of magnitude kLongestFixed and more
+/// as append_number writes them (1e+300, never 301 digits).
 void append_fixed(std::string& out, double value, int decimals);
+
+/// The magnitude from which numbers are no longer written out in fixed notation: 1e17.
+inline constexpr double kLongestFixed = 1e17;
+
+/// `text` with every number written out to more than 17 digits before its point (printf's "%.3f"
+/// of 1e300) replaced by its shortest form ("1e+300"): no message or summary prints hundreds of
+/// digits.
+std::string shorten_long_numbers(std::string text);
 
 }  // namespace ascent::io

@@ -7,6 +7,7 @@
 // Numbers in the CSV files are the shortest decimal text that reads back as the same double
 // (std::to_chars, C++17 [charconv]): exact round trips at no more than 17 significant digits.
 // A non-finite value is written "nan", "inf" or "-inf" in CSV, null in JSON.
+// Each file is written under a temporary name and renamed once complete (io/result_file.hpp).
 // Failures to create or write a file throw InputError(file, 0, 0, "cannot write ...").
 #pragma once
 
@@ -17,15 +18,11 @@
 #include <vector>
 
 #include "ascent/io/input_error.hpp"
+#include "ascent/io/result_file.hpp"
 #include "ascent/simulation/mission.hpp"
 #include "ascent/simulation/results.hpp"
 
 namespace ascent::io {
-
-/// Closes the std::FILE a std::unique_ptr owns.
-struct FileCloser {
-  void operator()(std::FILE* f) const noexcept { std::fclose(f); }
-};
 
 /// The trajectory.csv column names, in file order (events.csv has "event", "label", these, then
 /// "jettisoned_mass_kg").
@@ -38,29 +35,34 @@ class TrajectoryCsvWriter : public SampleSink {
  public:
   static constexpr long kFlushRows = 64;
 
-  /// Creates (truncates) `file` and writes the header. Throws InputError if it cannot.
+  /// Creates `file` under a temporary name (partial_file(), io/result_file.hpp) and writes the
+  /// header. Throws InputError if it cannot.
   explicit TrajectoryCsvWriter(const std::filesystem::path& file);
+  /// Removes the temporary file when close() was not reached (or failed).
   ~TrajectoryCsvWriter() override;
   TrajectoryCsvWriter(const TrajectoryCsvWriter&) = delete;
   TrajectoryCsvWriter& operator=(const TrajectoryCsvWriter&) = delete;
 
   /// Appends one row. Throws InputError if the write fails (disk full, file closed).
   void on_sample(const Sample& s) override;
-  /// Flushes and closes the file; throws InputError if anything could not be written.
+  /// Flushes and closes the file and renames it to its name; throws InputError if anything
+  /// could not be written (the temporary file is then removed).
   void close();
   /// Rows written so far (the header not counted).
   long rows() const noexcept { return rows_; }
+  /// The temporary file the rows go to until close().
+  const std::filesystem::path& partial_file() const;
 
  private:
-  void fail() const;
+  [[noreturn]] void fail() const;
 
-  std::filesystem::path file_;
   /// NOTE: stdio's 4 KiB buffer made one write(2) per 7 rows; the flushes every kFlushRows rows
   /// (about 37 KiB) then fit in one. Declared before out_, so it outlives the FILE that uses it.
   std::vector<char> buffer_ = std::vector<char>(1 << 16);
-  std::unique_ptr<std::FILE, FileCloser> out_;
+  std::unique_ptr<ResultFile> out_;
   std::string line_;
   long rows_ = 0;
+  bool closed_ = false;
 };
 
 /// Writes a whole in-memory trajectory as trajectory.csv (the same format as the streaming writer).
