@@ -313,17 +313,18 @@ int main(int argc, char** argv) {
 
   namespace mc = ascent::montecarlo;
   mc::MonteCarloOptions mco;
-  std::string shard;
+  std::string shard, samples_text, seed_text = "1", threads_text = "0";
   auto* montecarlo =
       app.add_subcommand("montecarlo", "Monte Carlo dispersion study (docs/montecarlo.md)");
   montecarlo->add_option("mission", mco.mission, "Mission file with a [dispersions] table")
       ->required();
-  montecarlo->add_option("--samples", mco.samples, "Dispersed flights N (the nominal is added)")
-      ->required()
-      ->check(CLI::NonNegativeNumber);
-  montecarlo->add_option("--threads", mco.threads, "Worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  montecarlo->add_option("--seed", mco.seed, "Random seed")->capture_default_str();
+  // NOTE: read as text and checked here (parse_samples, ...): a number CLI11 converts is printed
+  // in full in its message (1.8e308 as 309 digits), and -1 for an unsigned wraps to 2^64 - 1.
+  montecarlo->add_option("--samples", samples_text, "Dispersed flights N (the nominal is added)")
+      ->required();
+  montecarlo->add_option("--threads", threads_text, "Worker threads (0: all cores)")
+      ->capture_default_str();
+  montecarlo->add_option("--seed", seed_text, "Random seed")->capture_default_str();
   montecarlo->add_option("--out", mco.out, "Output folder")->capture_default_str();
   montecarlo->add_option("--shard", shard, "K/N: fly only the samples with index = K (mod N)");
   montecarlo->add_flag("--resume", mco.resume, "Complete an interrupted study in --out");
@@ -353,6 +354,14 @@ int main(int argc, char** argv) {
     if (atmosphere->parsed()) return run_atmosphere(model, from_m, to_m, step_m);
     if (check->parsed()) return run_check();
     if (montecarlo->parsed()) {
+      try {
+        mco.samples = mc::parse_samples(samples_text);
+        mco.seed = mc::parse_seed(seed_text);
+        mco.threads = mc::parse_threads(threads_text);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "ascent: error: " << e.what() << "\n";
+        return 2;
+      }
       if (!shard.empty()) {
         try {
           mco.shard = mc::parse_shard(shard);

@@ -201,6 +201,11 @@ class DataCache {
     const std::lock_guard<std::mutex> lock(mutex_);
     checked_.emplace(std::string(name), file);
   }
+  /// Every data file found readable so far: name as written, and path.
+  std::map<std::string, fs::path, std::less<>> checked_files() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return checked_;
+  }
 
   std::map<std::string, RaspMotor> rasp;
   std::map<std::string, NumericTable> csv;
@@ -1489,9 +1494,11 @@ void read_output(Table& root, MissionSettings& m) {
   if (t) t->finish();
 }
 
-toml::table parse_document(const Source& source) {
+/// The parsed mission file; `bytes` receives its text when given.
+toml::table parse_document(const Source& source, std::string* bytes = nullptr) {
   const fs::path& file = source.file();
   const std::string text = read_text_file(file, "mission file");
+  if (bytes != nullptr) *bytes = text;
   try {
     return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
@@ -1803,16 +1810,34 @@ struct MissionDocument::Impl {
   std::vector<std::optional<double>> nominal_values;
   MissionSettings nominal;
   mutable DataCache cache;
+  std::vector<InputDigest> digests;
 };
+
+/// FNV-1a, 64 bits, as 16 hexadecimal digits: tells a changed file from the same one (not a
+/// defence against a file made to collide on purpose).
+static std::string digest_of(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
 
 MissionDocument::MissionDocument(const std::filesystem::path& file)
     : impl_(std::make_shared<Impl>()) {
   Impl& d = *impl_;
   d.file = file;
   const Source source(file, &d.cache);
-  d.document = parse_document(source);
+  std::string text;
+  d.document = parse_document(source, &text);
   d.nominal = read_document(source, d.document, &d.dispersions);
   check_dispersions(source, d.document, d.dispersions, d.paths, d.nominal_values);
+  d.digests.push_back({file.filename().string(), digest_of(text)});
+  for (const auto& [name, path] : d.cache.checked_files())
+    d.digests.push_back({name, digest_of(read_text_file(path, "data file"))});
 }
 
 MissionDocument::~MissionDocument() = default;
@@ -1825,6 +1850,7 @@ const std::vector<montecarlo::Dispersion>& MissionDocument::dispersions() const 
 const std::vector<std::optional<double>>& MissionDocument::nominal_values() const {
   return impl_->nominal_values;
 }
+const std::vector<InputDigest>& MissionDocument::digests() const { return impl_->digests; }
 
 struct MissionDocument::Workspace::Impl {
   toml::table document;

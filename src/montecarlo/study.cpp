@@ -1,13 +1,16 @@
 #include "ascent/montecarlo/study.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -24,6 +27,7 @@
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/io/number_text.hpp"
+#include "ascent/io/result_file.hpp"
 #include "ascent/io/text_file.hpp"
 #include "ascent/montecarlo/random.hpp"
 #include "ascent/montecarlo/statistics.hpp"
@@ -39,6 +43,16 @@ using nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kFormat = "ascent-montecarlo-1";
 constexpr std::size_t kKmlMaxPoints = 20000;
+/// The files of a study's folder.
+constexpr const char* kStudyFiles[] = {"samples.csv", "study.json", "statistics.json",
+                                       "dispersion.kml"};
+
+/// The one line an error prints: an InputError's own "FILE:LINE:COLUMN: error: ...", any other
+/// with "ascent: error: " before it.
+std::string error_text(const std::exception& e) {
+  if (dynamic_cast<const io::InputError*>(&e) != nullptr) return e.what();
+  return std::string("ascent: error: ") + e.what();
+}
 
 // ---- text ----------------------------------------------------------------------------------
 
@@ -111,17 +125,7 @@ bool parse_long(const std::string& text, long& value) {
 }
 
 void write_text(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw io::InputError(file, 0, 0, "cannot write the file");
-    out << text;
-    out.flush();
-    if (!out) throw io::InputError(file, 0, 0, "cannot write the file");
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw io::InputError(file, 0, 0, "cannot write the file: " + ec.message());
+  io::write_result_file(file, text);
 }
 
 json read_json(const fs::path& file) {
@@ -181,6 +185,9 @@ struct StudyInfo {
   json dispersions = json::array();
   Planet planet;
   Geodetic site;
+  /// The mission file's and its data files' digests (io::MissionDocument::digests()); empty for
+  /// a study.json written before they were recorded.
+  std::vector<io::InputDigest> digests;
 
   std::vector<std::string> columns() const {
     std::vector<std::string> c{"index", "status", "reason"};
@@ -197,12 +204,13 @@ struct StudyInfo {
     }
     return h + '\n';
   }
-  /// The sample indices of this shard, in order.
-  std::vector<long> indices() const {
-    std::vector<long> v;
-    for (long i = shard.index; i <= samples; i += shard.count) v.push_back(i);
-    return v;
+  /// The number of samples of this shard. NOTE: the indices are computed, never listed: a study
+  /// of 4e9 samples allocates nothing for them.
+  long count() const {
+    return shard.index > samples ? 0 : (samples - shard.index) / shard.count + 1;
   }
+  /// The sample index at `position` (0 ≤ position < count()) of this shard.
+  long index_at(long position) const { return shard.index + position * shard.count; }
   json to_json(bool complete) const {
     return json{{"format", kFormat},
                 {"mission", mission},
@@ -219,7 +227,13 @@ struct StudyInfo {
                  {{"shape", planet.is_flat() ? "flat" : "ellipsoid"},
                   {"equatorial_radius_m", planet.equatorial_radius_m},
                   {"flattening", planet.flattening}}},
+                {"inputs", digests_json()},
                 {"complete", complete}};
+  }
+  json digests_json() const {
+    json a = json::array();
+    for (const io::InputDigest& d : digests) a.push_back({{"file", d.name}, {"digest", d.digest}});
+    return a;
   }
   static StudyInfo from_json(const json& j, const fs::path& file) {
     try {
@@ -240,6 +254,8 @@ struct StudyInfo {
       s.planet = p.at("shape").get<std::string>() == "flat" ? flat_earth() : earth_wgs84();
       s.planet.equatorial_radius_m = p.at("equatorial_radius_m").get<double>();
       s.planet.flattening = p.at("flattening").get<double>();
+      for (const json& d : j.value("inputs", json::array()))
+        s.digests.push_back({d.at("file").get<std::string>(), d.at("digest").get<std::string>()});
       if (j.at("columns").get<std::vector<std::string>>() != s.columns())
         throw io::InputError(file, 0, 0, "the columns do not match the dispersions");
       return s;
@@ -249,10 +265,42 @@ struct StudyInfo {
       throw io::InputError(file, 0, 0, e.what());
     }
   }
-  /// Whether two descriptions belong to the same study (shards aside).
-  bool same_study(const StudyInfo& o) const {
-    return seed == o.seed && samples == o.samples && inputs == o.inputs &&
-           dispersions == o.dispersions;
+  /// What differs between the study `o` describes and this one (shards aside), in words
+  /// ("the number of samples (1000 there, 2000 here)"); empty when they are the same study.
+  std::string difference(const StudyInfo& o) const {
+    std::vector<std::string> what;
+    if (seed != o.seed)
+      what.push_back("--seed (" + std::to_string(o.seed) + " there, " + std::to_string(seed) +
+                     " here)");
+    if (samples != o.samples)
+      what.push_back("--samples (" + std::to_string(o.samples) + " there, " +
+                     std::to_string(samples) + " here)");
+    if (inputs != o.inputs || dispersions != o.dispersions)
+      what.push_back("the [dispersions] table");
+    // NOTE: a study.json without digests (written before they were recorded) is not compared.
+    if (!digests.empty() && !o.digests.empty()) {
+      std::map<std::string, std::string> there;
+      for (const io::InputDigest& d : o.digests) there.emplace(d.name, d.digest);
+      for (std::size_t i = 0; i < digests.size(); ++i) {
+        const io::InputDigest& d = digests[i];
+        const char* kind = i == 0 ? "the mission file " : "the data file ";
+        const auto it = there.find(d.name);
+        if (it == there.end())
+          what.push_back(kind + quoted(d.name) + " (not named there)");
+        else if (it->second != d.digest)
+          what.push_back(kind + quoted(d.name) + " (its contents changed)");
+        if (it != there.end()) there.erase(it);
+      }
+      for (const auto& [name, digest] : there)
+        what.push_back("the data file " + quoted(name) + " (no longer named)");
+    }
+    std::string text;
+    for (std::size_t i = 0; i < what.size(); ++i) text += (i > 0 ? ", " : "") + what[i];
+    return text;
+  }
+  static std::string quoted(const std::string& name) { return io::quoted_input(name); }
+  bool same_shard(const StudyInfo& o) const {
+    return shard.index == o.shard.index && shard.count == o.shard.count;
   }
 };
 
@@ -304,15 +352,15 @@ std::optional<Row> parse_row(std::string_view text, std::size_t inputs, bool kee
 }
 
 /// The complete rows at the start of samples.csv: a header equal to `header`, then rows whose
-/// indices follow `expected` (fewer when the file stops early). `kept_bytes` receives the length
-/// of the header and those rows. Throws when the header differs. Each row keeps its text when
-/// `keep_lines` (a merge compares and writes them).
+/// indices follow those of the shard of `expected` (fewer when the file stops early; any order
+/// without it). `kept_bytes` receives the length of the header and those rows. Throws when the
+/// header differs. Each row keeps its text when `keep_lines` (a merge compares and writes them).
 std::vector<Row> read_rows(const fs::path& file, const std::string& header, std::size_t inputs,
-                           const std::vector<long>* expected, std::size_t& kept_bytes,
+                           const StudyInfo* expected, std::size_t& kept_bytes,
                            bool keep_lines = false) {
   const std::string text = io::read_text_file(file, "file", io::kNoSizeLimit);
   if (text.compare(0, header.size(), header) != 0)
-    throw std::runtime_error(file.string() + ": the header does not match this study's columns");
+    throw StudyError(file.string() + ": the header does not match this study's columns");
   std::vector<Row> rows;
   std::vector<std::string> fields;
   std::size_t pos = header.size();
@@ -323,8 +371,9 @@ std::vector<Row> read_rows(const fs::path& file, const std::string& header, std:
     std::optional<Row> r =
         parse_row(std::string_view(text).substr(pos, eol - pos), inputs, keep_lines, fields);
     if (!r) break;
+    const long position = static_cast<long>(rows.size());
     if (expected != nullptr &&
-        (rows.size() >= expected->size() || (*expected)[rows.size()] != r->index))
+        (position >= expected->count() || expected->index_at(position) != r->index))
       break;
     rows.push_back(std::move(*r));
     pos = eol + 1;
@@ -440,9 +489,22 @@ std::string fly(const io::MissionDocument& doc, io::MissionDocument::Workspace& 
 
 class OrderedWriter {
  public:
+  /// Opens `file` to append to it, or creates it new (an earlier file removed first).
+  /// NOTE: O_NOFOLLOW: never through a symbolic link planted in the folder; O_EXCL for a new file.
+  /// samples.csv is written in place, not renamed at the end: it is meant to be a valid prefix of
+  /// the study at every moment, for --resume.
   OrderedWriter(const fs::path& file, bool append) : file_(file) {
-    out_ = std::fopen(file.c_str(), append ? "ab" : "wb");
-    if (out_ == nullptr) throw io::InputError(file, 0, 0, "cannot write the file");
+    io::refuse_link(file);
+    if (!append) ::unlink(file.c_str());
+    const int flags = O_WRONLY | O_NOFOLLOW | O_CLOEXEC | (append ? O_APPEND : O_CREAT | O_EXCL);
+    const int fd = ::open(file.c_str(), flags, 0666);
+    if (fd >= 0) out_ = ::fdopen(fd, append ? "ab" : "wb");
+    if (out_ == nullptr) {
+      const int error = errno;
+      if (fd >= 0) ::close(fd);
+      throw io::InputError(file, 0, 0,
+                           std::string("cannot write the file: ") + std::strerror(error));
+    }
   }
   ~OrderedWriter() {
     if (out_ != nullptr) std::fclose(out_);
@@ -731,9 +793,50 @@ Shard parse_shard(std::string_view text) {
   return s;
 }
 
+namespace {
+
+/// A whole number in [lo, hi] written in decimal digits, or in e-notation when it is exactly a
+/// whole number (4e9); `what` names the option in the message.
+template <class Int>
+Int parse_whole(std::string_view text, std::string_view what, Int lo, Int hi) {
+  const auto bad = [&] {
+    return std::invalid_argument("expected a whole number from " + std::to_string(lo) + " to " +
+                                 std::to_string(hi) + " for " + std::string(what) + ", found " +
+                                 io::quoted_input(text));
+  };
+  Int value{};
+  const char* end = text.data() + text.size();
+  auto [p, ec] = std::from_chars(text.data(), end, value);
+  if (ec == std::errc() && p == end && !text.empty()) {
+    if (value < lo || value > hi) throw bad();
+    return value;
+  }
+  double d = 0.0;
+  const auto [q, dec] = std::from_chars(text.data(), end, d);
+  if (dec != std::errc() || q != end || text.empty() || !(d >= static_cast<double>(lo)) ||
+      !(d <= static_cast<double>(hi)) || d != std::floor(d))
+    throw bad();
+  return static_cast<Int>(d);
+}
+
+}  // namespace
+
+long parse_samples(std::string_view text) {
+  return parse_whole<long>(text, "--samples", 0, kMaxSamples);
+}
+
+std::uint64_t parse_seed(std::string_view text) {
+  return parse_whole<std::uint64_t>(text, "--seed", 0, std::numeric_limits<std::uint64_t>::max());
+}
+
+int parse_threads(std::string_view text) {
+  return parse_whole<int>(text, "--threads", 0, kMaxThreads);
+}
+
 StudyResult run_study(const MonteCarloOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (options.samples < 0) throw std::invalid_argument("--samples must be >= 0");
+  if (options.samples < 0 || options.samples > kMaxSamples)
+    throw std::invalid_argument("--samples must be in [0, " + std::to_string(kMaxSamples) + "]");
   const io::MissionDocument doc(options.mission);
   if (doc.dispersions().empty())
     throw io::InputError(options.mission, 0, 0,
@@ -750,36 +853,41 @@ StudyResult run_study(const MonteCarloOptions& options) {
   info.dispersions = dispersions_json(doc.dispersions());
   info.planet = doc.nominal().planet;
   info.site = start_of(doc.nominal());
+  info.digests = doc.digests();
   const Frame frame(info.planet, info.site);
 
   const fs::path& out = options.out;
-  fs::create_directories(out, ec);
-  if (ec) throw io::InputError(out, 0, 0, "cannot create the output folder: " + ec.message());
+  io::create_output_folder(out);
+  // NOTE: held to the end: a second run into the folder (a --resume beside this one) is refused.
+  const io::FolderLock lock(out);
   const fs::path csv = out / "samples.csv", meta = out / "study.json";
-  const std::vector<long> indices = info.indices();
+  for (const char* name : kStudyFiles) io::refuse_link(out / name);
   const std::string header = info.header();
 
   StudyResult result;
-  result.total = static_cast<long>(indices.size());
+  result.total = info.count();
   std::size_t kept_bytes = 0;
   std::vector<Row> kept;
   bool resuming = false;
   if (options.resume && fs::exists(csv) && fs::exists(meta)) {
     const StudyInfo before = StudyInfo::from_json(read_json(meta), meta);
-    if (!before.same_study(info) || before.shard.index != info.shard.index ||
-        before.shard.count != info.shard.count)
-      throw std::runtime_error(
-          out.string() +
-          " holds a different study (seed, samples, shard or dispersions differ): it cannot be "
-          "resumed with these options");
-    kept = read_rows(csv, header, info.inputs.size(), &indices, kept_bytes);
+    std::string changed = info.difference(before);
+    if (!info.same_shard(before))
+      changed += std::string(changed.empty() ? "" : ", ") + "--shard (" +
+                 std::to_string(before.shard.index) + "/" + std::to_string(before.shard.count) +
+                 " there, " + std::to_string(info.shard.index) + "/" +
+                 std::to_string(info.shard.count) + " here)";
+    if (!changed.empty())
+      throw StudyError(out.string() + " holds a different study: " + changed +
+                       " differ; it cannot be resumed with these inputs");
+    kept = read_rows(csv, header, info.inputs.size(), &info, kept_bytes);
     resuming = true;
   } else if (!options.resume && fs::exists(meta)) {
     const json before = read_json(meta);
     if (before.is_object() && before.value("complete", true) == false)
-      throw std::runtime_error(out.string() +
-                               " holds an interrupted study: add --resume to complete it, or "
-                               "remove the folder or choose another --out to start again");
+      throw StudyError(out.string() +
+                       " holds an interrupted study: add --resume to complete it, or "
+                       "remove the folder or choose another --out to start again");
   }
   write_text(meta, info.to_json(false).dump(2) + "\n");
   if (resuming) {
@@ -790,18 +898,19 @@ StudyResult run_study(const MonteCarloOptions& options) {
   for (const Row& r : kept)
     if (!r.ok) ++result.failed;
 
-  std::vector<long> todo(indices.begin() + static_cast<std::ptrdiff_t>(kept.size()), indices.end());
-  if (options.max_new_samples >= 0 && static_cast<long>(todo.size()) > options.max_new_samples)
-    todo.resize(static_cast<std::size_t>(options.max_new_samples));
+  // The positions (in this shard's order) still to fly: first_todo, first_todo + 1, ...
+  const long first_todo = static_cast<long>(kept.size());
+  long todo = result.total - first_todo;
+  if (options.max_new_samples >= 0 && todo > options.max_new_samples)
+    todo = options.max_new_samples;
 
   OrderedWriter writer(csv, resuming);
   if (!resuming) writer.write_now(header);
 
   int threads =
       options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads =
-      std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(1, todo.size()))));
-  std::atomic<std::size_t> next{0};
+  threads = static_cast<int>(std::max<long>(1, std::min<long>(threads, todo)));
+  std::atomic<long> next{0};
   std::atomic<bool> stopped{false};
   const auto stop_requested = [&] {
     return (options.stop != nullptr && options.stop->load()) || stopped.load();
@@ -813,11 +922,12 @@ StudyResult run_study(const MonteCarloOptions& options) {
       io::MissionDocument::Workspace workspace(doc);
       for (;;) {
         if (stop_requested()) return;
-        const std::size_t position = next.fetch_add(1);
-        if (position >= todo.size()) return;
+        const long position = next.fetch_add(1);
+        if (position >= todo) return;
         bool ok = false;
-        std::string row = fly(doc, workspace, frame, options.seed, todo[position], ok);
-        writer.submit(position, std::move(row), ok);
+        std::string row =
+            fly(doc, workspace, frame, options.seed, info.index_at(first_todo + position), ok);
+        writer.submit(static_cast<std::size_t>(position), std::move(row), ok);
       }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(error_mutex);
@@ -836,7 +946,7 @@ StudyResult run_study(const MonteCarloOptions& options) {
       const double elapsed =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
-      const long remaining = static_cast<long>(todo.size()) - done;
+      const long remaining = todo - done;
       draw_progress(result.resumed + done, result.total, rate,
                     rate > 0.0 ? static_cast<double>(remaining) / rate : kNaN);
       if (remaining <= 0 || stop_requested()) break;
@@ -862,7 +972,7 @@ StudyResult run_study(const MonteCarloOptions& options) {
       result.wall_s > 0.0 ? static_cast<double>(result.flown) / result.wall_s : 0.0;
   if (result.complete) {
     std::size_t bytes = 0;
-    const std::vector<Row> rows = read_rows(csv, header, info.inputs.size(), &indices, bytes);
+    const std::vector<Row> rows = read_rows(csv, header, info.inputs.size(), &info, bytes);
     write_reports(out, info, rows);
     write_text(meta, info.to_json(true).dump(2) + "\n");
   }
@@ -873,14 +983,13 @@ void write_study_reports(const fs::path& folder) {
   const StudyInfo info =
       StudyInfo::from_json(read_json(folder / "study.json"), folder / "study.json");
   std::size_t bytes = 0;
-  const std::vector<long> indices = info.indices();
   const std::vector<Row> rows =
-      read_rows(folder / "samples.csv", info.header(), info.inputs.size(), &indices, bytes);
+      read_rows(folder / "samples.csv", info.header(), info.inputs.size(), &info, bytes);
   write_reports(folder, info, rows);
 }
 
 void merge_studies(const std::vector<fs::path>& inputs, const fs::path& out) {
-  if (inputs.empty()) throw std::runtime_error("nothing to merge: name the shard folders");
+  if (inputs.empty()) throw StudyError("nothing to merge: name the shard folders");
   std::optional<StudyInfo> first;
   std::map<long, Row> rows;
   for (const fs::path& dir : inputs) {
@@ -888,21 +997,21 @@ void merge_studies(const std::vector<fs::path>& inputs, const fs::path& out) {
     const StudyInfo info = StudyInfo::from_json(read_json(meta), meta);
     if (!first) {
       first = info;
-    } else if (!info.same_study(*first)) {
-      throw std::runtime_error(dir.string() + " belongs to a different study than " +
-                               inputs.front().string() + " (seed, samples or dispersions differ)");
+    } else if (const std::string changed = info.difference(*first); !changed.empty()) {
+      throw StudyError(dir.string() + " belongs to a different study than " +
+                       inputs.front().string() + ": " + changed + " differ");
     }
     std::size_t bytes = 0;
     std::vector<Row> part =
         read_rows(dir / "samples.csv", info.header(), info.inputs.size(), nullptr, bytes, true);
     for (Row& r : part) {
       if (r.index < 0 || r.index > info.samples)
-        throw std::runtime_error((dir / "samples.csv").string() + ": sample " +
-                                 std::to_string(r.index) + " is out of the study's range");
+        throw StudyError((dir / "samples.csv").string() + ": sample " + std::to_string(r.index) +
+                         " is out of the study's range");
       const auto [it, inserted] = rows.emplace(r.index, r);
       if (!inserted && it->second.line != r.line)
-        throw std::runtime_error("sample " + std::to_string(r.index) +
-                                 " differs between the inputs (" + dir.string() + ")");
+        throw StudyError("sample " + std::to_string(r.index) + " differs between the inputs (" +
+                         dir.string() + ")");
     }
   }
   StudyInfo info = *first;
@@ -915,14 +1024,13 @@ void merge_studies(const std::vector<fs::path>& inputs, const fs::path& out) {
     for (std::size_t i = 0; i < missing.size() && i < 10; ++i)
       list += (i > 0 ? ", " : "") + std::to_string(missing[i]);
     if (missing.size() > 10) list += ", ...";
-    throw std::runtime_error(std::to_string(missing.size()) + " of " +
-                             std::to_string(info.samples + 1) +
-                             " samples are missing from the inputs (" + list +
-                             "): complete the shards with --resume, or add the missing folders");
+    throw StudyError(std::to_string(missing.size()) + " of " + std::to_string(info.samples + 1) +
+                     " samples are missing from the inputs (" + list +
+                     "): complete the shards with --resume, or add the missing folders");
   }
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw io::InputError(out, 0, 0, "cannot create the output folder: " + ec.message());
+  io::create_output_folder(out);
+  const io::FolderLock lock(out);
+  for (const char* name : kStudyFiles) io::refuse_link(out / name);
   std::string text = info.header();
   std::vector<Row> ordered;
   ordered.reserve(rows.size());
@@ -982,8 +1090,8 @@ int run_command(const MonteCarloOptions& options) {
       status = g_signal == SIGINT ? 130 : 143;
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    status = 1;
+    std::fprintf(stderr, "%s\n", error_text(e).c_str());
+    status = 2;
   }
   watching.store(false);
   if (watcher.joinable()) watcher.join();
@@ -997,8 +1105,8 @@ int merge_command(const std::vector<fs::path>& inputs, const fs::path& out) {
                 inputs.size(), out.string().c_str());
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
+    std::fprintf(stderr, "%s\n", error_text(e).c_str());
+    return 2;
   }
 }
 

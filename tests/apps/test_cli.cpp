@@ -198,7 +198,17 @@ TEST(Cli, MonteCarloWritesItsStudy) {
 
 namespace {
 
-const std::string kCalisto = "\"" + std::string(ASCENT_EXAMPLES_DIR) + "/calisto.toml\"";
+// NOTE: appends, not an operator+ chain, which trips GCC 12's false -Wrestrict here.
+const std::string kCalisto =
+    std::string("\"").append(ASCENT_EXAMPLES_DIR).append("/calisto.toml\"");
+
+// A copy of calisto_dispersed.toml and its data files in `work`, so that a test may edit them.
+void copy_dispersed_calisto(const fs::path& work) {
+  fs::create_directories(work / "data");
+  for (const char* f : {"Cesaroni_M1670.eng", "calisto_drag_curve.csv"})
+    fs::copy_file(fs::path(ASCENT_EXAMPLES_DIR) / "data" / f, work / "data" / f);
+  fs::copy_file(fs::path(ASCENT_EXAMPLES_DIR) / "calisto_dispersed.toml", work / "m.toml");
+}
 
 // The names in `dir`, sorted.
 std::vector<std::string> entries(const fs::path& dir) {
@@ -244,9 +254,19 @@ TEST(Cli, RunRefusesASymbolicLinkInItsOutputFolder) {
   ASSERT_EQ(run_cli("run " + kCalisto + " --out out", work).status, 0);
   EXPECT_EQ(slurp(work / "victim.txt"), "precious\n");
   EXPECT_EQ(slurp(work / "out" / "trajectory.csv").rfind("time_s,stage,", 0), 0u);
+  // The same for a study's files.
+  fs::create_directories(work / "mc");
+  fs::create_symlink(work / "victim.txt", work / "mc" / "samples.csv");
+  const Outcome m = run_cli("montecarlo \"" + std::string(ASCENT_EXAMPLES_DIR) +
+                                "/calisto_dispersed.toml\" --samples 2 --out mc",
+                            work);
+  EXPECT_EQ(m.status, 2);
+  EXPECT_NE(m.err.find("mc/samples.csv: error: is a symbolic link"), std::string::npos) << m.err;
+  EXPECT_EQ(slurp(work / "victim.txt"), "precious\n");
 }
 
-// Before: two runs into one folder both exited 0 and mixed their files.
+// Before: two runs into one folder both exited 0 and mixed their files; two --resume of one study
+// wrote 12 400-14 400 rows for 8 001 samples.
 TEST(Cli, ASecondRunIntoAFolderInUseIsRefused) {
   const fs::path work = scratch("lock");
   {
@@ -258,6 +278,15 @@ TEST(Cli, ASecondRunIntoAFolderInUseIsRefused) {
               "lock out/.ascent.lock): wait for that run to end, or choose another output "
               "folder\n");
     EXPECT_EQ(entries(work / "out"), std::vector<std::string>{".ascent.lock"});
+  }
+  {
+    const HeldLock held(work / "mc");
+    const Outcome m = run_cli("montecarlo \"" + std::string(ASCENT_EXAMPLES_DIR) +
+                                  "/calisto_dispersed.toml\" --samples 2 --out mc --resume",
+                              work);
+    EXPECT_EQ(m.status, 2);
+    EXPECT_NE(m.err.find("in use by another ascent run"), std::string::npos) << m.err;
+    EXPECT_EQ(entries(work / "mc"), std::vector<std::string>{".ascent.lock"});
   }
   // Once the lock is released, the run goes ahead.
   EXPECT_EQ(run_cli("run " + kCalisto + " --out out", work).status, 0);
@@ -280,4 +309,93 @@ TEST(Cli, AFullDiskLeavesNoHalfWrittenFile) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(left, std::vector<std::string>{".ascent.lock"});  // no result, no temporary
+}
+
+// Before: --samples -5 printed 1.8e308 in full and exited 1; --seed -1 became 2^64 - 1.
+TEST(Cli, MonteCarloRefusesBadOptionsWithStatus2) {
+  const fs::path work = scratch("mc_options");
+  const std::string mission =
+      "montecarlo \"" + std::string(ASCENT_EXAMPLES_DIR) + "/calisto_dispersed.toml\" --out mc ";
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"--samples -5",
+       "ascent: error: expected a whole number from 0 to 10000000000 for --samples, found '-5'\n"},
+      {"--samples 1e300",
+       "ascent: error: expected a whole number from 0 to 10000000000 for --samples, found "
+       "'1e300'\n"},
+      {"--samples 2.5",
+       "ascent: error: expected a whole number from 0 to 10000000000 for --samples, found "
+       "'2.5'\n"},
+      {"--samples 10 --seed -1",
+       "ascent: error: expected a whole number from 0 to 18446744073709551615 for --seed, found "
+       "'-1'\n"},
+      {"--samples 10 --threads 100000",
+       "ascent: error: expected a whole number from 0 to 1024 for --threads, found '100000'\n"},
+  };
+  for (const auto& c : cases) {
+    const Outcome r = run_cli(mission + c.args, work);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_EQ(r.err, c.message) << c.args;
+    EXPECT_FALSE(fs::exists(work / "mc")) << c.args;
+  }
+  // An error of the study itself (here a mission without [dispersions]) is status 2 too.
+  const Outcome n = run_cli("montecarlo " + kCalisto + " --samples 2 --out mc", work);
+  EXPECT_EQ(n.status, 2) << n.err;
+  const Outcome m = run_cli("montecarlo-merge no_such_folder --out merged", work);
+  EXPECT_EQ(m.status, 2) << m.err;
+  EXPECT_EQ(m.err, "no_such_folder/study.json: error: cannot open file: no such file\n");
+}
+
+// Before: --samples 4e9 allocated the study's indices up front (32 GB), ignored SIGTERM for
+// 50-100 s and died of std::bad_alloc. Under a 1 GiB address-space limit it now flies and stops
+// cleanly on SIGTERM (status 143), leaving a study that --resume can complete.
+TEST(Cli, AHugeStudyAllocatesPerBatchAndHonoursSigterm) {
+  const fs::path work = scratch("mc_huge");
+  fs::create_directories(work);
+  const std::string command =
+      "cd \"" + work.string() + "\" && bash -c 'ulimit -v 1048576; \"" + ASCENT_CLI_PATH +
+      "\" montecarlo \"" + ASCENT_EXAMPLES_DIR +
+      "/calisto_dispersed.toml\" --samples 4e9 --threads 2 --out mc 2> err.txt & pid=$!; "
+      "sleep 3; kill -TERM $pid; wait $pid'";
+  const int raw = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 143) << slurp(work / "err.txt");
+  EXPECT_NE(slurp(work / "err.txt").find("interrupted"), std::string::npos)
+      << slurp(work / "err.txt");
+  EXPECT_GT(fs::file_size(work / "mc" / "samples.csv"), 1000u);
+}
+
+// Before: --resume with an edited mission file was accepted and the study mixed both missions.
+TEST(Cli, AResumeOrMergeWithAChangedMissionIsRefused) {
+  const fs::path work = scratch("mc_digest");
+  copy_dispersed_calisto(work);
+  ASSERT_EQ(run_cli("montecarlo m.toml --samples 4 --out a --shard 0/2", work).status, 0);
+  // The mission file edited (a heavier rocket), then the data file.
+  std::string text = slurp(work / "m.toml");
+  const std::size_t at = text.find("structure_mass_kg = 14.426");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 26, "structure_mass_kg = 14.5");
+  std::ofstream(work / "m.toml") << text;
+  const Outcome r = run_cli("montecarlo m.toml --samples 4 --out a --shard 0/2 --resume", work);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "ascent: error: a holds a different study: the mission file 'm.toml' (its "
+            "contents changed) differ; it cannot be resumed with these inputs\n");
+  // A shard of the edited mission does not merge with one of the original.
+  ASSERT_EQ(run_cli("montecarlo m.toml --samples 4 --out b --shard 1/2", work).status, 0);
+  const Outcome m = run_cli("montecarlo-merge a b --out merged", work);
+  EXPECT_EQ(m.status, 2);
+  EXPECT_EQ(m.err,
+            "ascent: error: b belongs to a different study than a: the mission file "
+            "'m.toml' (its contents changed) differ\n");
+  EXPECT_FALSE(fs::exists(work / "merged" / "samples.csv"));
+  // A data file changed: named.
+  std::ofstream(work / "data" / "calisto_drag_curve.csv", std::ios::app) << "2.5,0.4\n";
+  const Outcome d = run_cli("montecarlo m.toml --samples 4 --out b --shard 1/2 --resume", work);
+  EXPECT_EQ(d.status, 2);
+  EXPECT_NE(d.err.find("the data file 'data/calisto_drag_curve.csv' (its contents changed)"),
+            std::string::npos)
+      << d.err;
 }

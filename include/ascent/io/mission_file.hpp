@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ascent/io/input_error.hpp"
@@ -38,6 +39,12 @@ namespace ascent::io {
 /// half-built mission. A [dispersions] table (Monte Carlo, docs/montecarlo.md) is checked —
 /// laws, and each parameter path read once at the law's centre value — but not applied.
 MissionSettings read_mission(const std::filesystem::path& file);
+
+/// The digest of one input file's bytes (MissionDocument::digests()).
+struct InputDigest {
+  std::string name;    ///< the mission file's own name, or a data file's as the mission names it
+  std::string digest;  ///< 16 hexadecimal digits (FNV-1a, 64 bits)
+};
 
 /// A mission file parsed once and read many times with the numbers of its [dispersions]
 /// parameters replaced (Monte Carlo samples). Data files are read from disk once and kept.
@@ -57,6 +64,10 @@ class MissionDocument {
   /// For each dispersion, the number written at its path in the file; nullopt where the file
   /// leaves the key out (the reader's default applies).
   const std::vector<std::optional<double>>& nominal_values() const;
+  /// The digests of the mission file (first) and of each data file it names (by name, sorted),
+  /// taken when the document was read: a Monte Carlo study records them, and refuses to resume
+  /// or merge with a mission that changed.
+  const std::vector<InputDigest>& digests() const;
   /// The mission with values[i] written at dispersions()[i].path (values.size() must equal
   /// dispersions().size()). Throws InputError when a value is out of the key's range (the
   /// location is then 0:0; the message names the key).

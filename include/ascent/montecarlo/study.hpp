@@ -26,6 +26,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +50,25 @@ struct Shard {
 
 /// Parses "K/N" with 0 ≤ K < N. Throws std::invalid_argument with a message for anything else.
 Shard parse_shard(std::string_view text);
+
+/// The most dispersed samples of a study: 10^10 (docs/montecarlo.md).
+inline constexpr long kMaxSamples = 10'000'000'000;
+/// The most worker threads.
+inline constexpr int kMaxThreads = 1024;
+/// The value of --samples: a whole number in [0, kMaxSamples], in digits or e-notation ("4e9").
+/// Throws std::invalid_argument naming the option and quoting the text otherwise.
+long parse_samples(std::string_view text);
+/// The value of --seed: a whole number in [0, 2^64 - 1] ("-1" is refused, not wrapped around).
+std::uint64_t parse_seed(std::string_view text);
+/// The value of --threads: a whole number in [0, kMaxThreads].
+int parse_threads(std::string_view text);
+
+/// Inputs that do not make one study (a resume or a merge of a different study, missing or
+/// repeated samples): bad input, exit status 2.
+class StudyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct MonteCarloOptions {
   std::filesystem::path mission;
@@ -78,15 +98,18 @@ struct StudyResult {
 };
 
 /// Runs (or, with options.resume, completes) a study in options.out, creating the folder.
-/// Throws io::InputError for a bad mission file (an unknown dispersion path at its key) or a file
-/// that cannot be written, std::runtime_error for a study that cannot be resumed (different
-/// seed, samples, shard or dispersions; an incomplete study in the folder without resume).
+/// Throws io::InputError for a bad mission file (an unknown dispersion path at its key), a file
+/// that cannot be written, a symbolic link among the study's files or a folder another run holds
+/// (io/result_file.hpp); StudyError for a study that cannot be resumed (different seed, samples,
+/// shard, dispersions, or a mission or data file whose contents changed: study.json records
+/// their digests; an incomplete study in the folder without resume).
 StudyResult run_study(const MonteCarloOptions& options);
 
 /// Joins the folders of a sharded study (or partial copies of one) into `out`: samples.csv,
 /// study.json, statistics.json and dispersion.kml as a single run writes them. Throws
-/// std::runtime_error when the inputs disagree (seed, samples, columns, dispersions), repeat or
-/// miss a sample, or are incomplete; io::InputError when a file cannot be read or written.
+/// StudyError when the inputs disagree (seed, samples, columns, dispersions, the mission's
+/// digests), repeat or miss a sample, or are incomplete; io::InputError when a file cannot be
+/// read or written.
 void merge_studies(const std::vector<std::filesystem::path>& inputs,
                    const std::filesystem::path& out);
 
@@ -94,12 +117,13 @@ void merge_studies(const std::vector<std::filesystem::path>& inputs,
 void write_study_reports(const std::filesystem::path& folder);
 
 /// `ascent montecarlo`: run_study with SIGINT/SIGTERM stopping it cleanly, a summary on stdout,
-/// errors on stderr. Returns the exit status: 0 complete, 1 error, 130 (SIGINT) or 143 (SIGTERM,
-/// or a stop flag) when interrupted, after a message saying how to resume.
+/// errors on stderr (one line). Returns the exit status: 0 complete, 2 an error (bad input, a
+/// folder in use, a file that cannot be written), 130 (SIGINT) or 143 (SIGTERM, or a stop flag)
+/// when interrupted, after a message saying how to resume.
 int run_command(const MonteCarloOptions& options);
 
 /// `ascent montecarlo-merge DIR... --out OUT`: merge_studies with a summary on stdout and errors
-/// on stderr. Returns 0 or 1.
+/// on stderr. Returns 0, or 2 on an error.
 int merge_command(const std::vector<std::filesystem::path>& inputs,
                   const std::filesystem::path& out);
 
