@@ -13,6 +13,8 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <system_error>
 #include <vector>
 
@@ -40,6 +42,11 @@ int run_atmosphere(const std::string& model, double from_m, double to_m, double 
     throw ascent::DomainError("unknown atmosphere model '" + model + "' (expected: us76)");
   if (!(step_m > 0.0)) throw ascent::DomainError("--step must be > 0 m");
   if (!(to_m >= from_m)) throw ascent::DomainError("--to must be >= --from");
+  // NOTE: printf's "%.1f" would write a height of 1e300 m as 301 digits.
+  if (!(from_m >= -1e7 && to_m <= 1e7))
+    throw ascent::DomainError("--from and --to must be in [-1e7, 1e7] m");
+  if ((to_m - from_m) / step_m > 1e6)
+    throw ascent::DomainError("the table would have more than 1000000 rows: a larger --step");
   const ascent::Us1976Atmosphere atmosphere;
   std::printf("%12s %13s %14s %14s %12s %14s\n", "altitude_m", "temperature_K", "pressure_Pa",
               "density_kg_m3", "sound_m_s", "viscosity_Pa_s");
@@ -65,8 +72,16 @@ class TrajectoryRecorder : public ascent::SampleSink {
   }
   void on_sample(const ascent::Sample& s) override {
     track_.push_back(ascent::io::TrackPoint::of(s));
+    last_ = {s.time_s, s.height_m, s.speed_m_s, s.mass_kg};
     background_.on_sample(s);
   }
+  /// What a failed flight's message reports of the latest sample. NOTE: four numbers, not the
+  /// whole Sample, copied at every sample.
+  struct LastState {
+    double time_s = 0.0, height_m = 0.0, speed_m_s = 0.0, mass_kg = 0.0;
+  };
+  /// The latest sample's, if any.
+  const std::optional<LastState>& last() const { return last_; }
   /// Waits for trajectory.csv to be written whole; throws what writing it threw.
   void close() {
     background_.finish();
@@ -79,7 +94,35 @@ class TrajectoryRecorder : public ascent::SampleSink {
   ascent::io::TrajectoryCsvWriter csv_;
   ascent::io::BackgroundSink background_;
   std::vector<ascent::io::TrackPoint> track_;
+  std::optional<LastState> last_;
 };
+
+/// The message of a flight the integrator could not complete: its own words, the last state
+/// recorded before (time, height, speed, mass) and the likely cause.
+std::string flight_failure(const std::string& what, const ascent::MissionSettings& mission,
+                           const std::optional<TrajectoryRecorder::LastState>& last) {
+  std::string text = "the flight failed: " + what;
+  if (!last) return text + " (no state was recorded before; likely cause: the first instants)";
+  const TrajectoryRecorder::LastState& s = *last;
+  char state[256];
+  std::snprintf(state, sizeof state,
+                "; the last state recorded: t = %.6g s, height %.6g m above the ellipsoid, speed "
+                "%.6g m/s, mass %.6g kg",
+                s.time_s, s.height_m, s.speed_m_s, s.mass_kg);
+  text += state;
+  const double polar = mission.planet.polar_radius_m();
+  if (!(s.mass_kg > 1e-3 * mission.vehicle.launch_mass()))
+    text += " (likely cause: the mass nears zero; check the masses of the stages and motors)";
+  else if (!mission.planet.is_flat() && !(s.height_m > -polar))
+    text += " (likely cause: the vehicle reached the planet's centre)";
+  else if (!(s.speed_m_s < 1e5))
+    text += " (likely cause: a speed beyond any vehicle's; check thrust and masses)";
+  else
+    text +=
+        " (likely cause: a near-singular state, or tolerances in [integration] tighter than "
+        "double precision allows)";
+  return text;
+}
 
 /// Runs the plotting script on `dir` and waits for it. NOTE: the interpreter is started with an
 /// argument vector (posix_spawn), never through a shell: a folder is named after the mission file,
@@ -153,7 +196,13 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
           ? static_cast<std::size_t>(std::min(mission.end.max_time_s / interval + 2.0, 1e6))
           : 0;
   TrajectoryRecorder recorder(out_dir / "trajectory.csv", expected);
-  const ascent::FlightResult result = ascent::simulate(mission, &recorder);
+  const ascent::FlightResult result = [&] {
+    try {
+      return ascent::simulate(mission, &recorder);
+    } catch (const ascent::DomainError& e) {
+      throw ascent::DomainError(flight_failure(e.what(), mission, recorder.last()));
+    }
+  }();
   try {
     // NOTE: the other files are written while trajectory.csv is still being formatted.
     ascent::io::write_events_csv(out_dir / "events.csv", result.events);

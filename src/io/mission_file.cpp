@@ -1470,7 +1470,9 @@ void check_output_size(Table& root, std::optional<Table>& t, const MissionSettin
   const double estimate = std::floor(m.end.max_time_s / o.interval_s) + 1.0;
   if (estimate <= limit) return;
   const std::string message =
-      "the trajectory would hold up to " + three_digits(estimate) +
+      "the trajectory would hold up to " +
+      (estimate < 1e15 ? std::to_string(static_cast<long long>(estimate))
+                       : three_digits(estimate)) +
       " samples (max_time_s = " + format_number(m.end.max_time_s) +
       " s / interval_s = " + format_number(o.interval_s) + " s), more than the limit of " +
       std::to_string(static_cast<long long>(limit)) +

@@ -399,3 +399,31 @@ TEST(Cli, AResumeOrMergeWithAChangedMissionIsRefused) {
             std::string::npos)
       << d.err;
 }
+
+// Before: "ascent: error: position must be finite", with neither time nor state nor cause.
+TEST(Cli, AFailedFlightNamesItsStateAndLikelyCause) {
+  const fs::path work = scratch("integrator");
+  copy_dispersed_calisto(work);
+  std::ofstream(work / "m.toml", std::ios::app)
+      << "\n[integration]\nrelative_tolerance = 1e-300\nabsolute_tolerance = 1e-300\n";
+  const Outcome r = run_cli("run m.toml --out out", work);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind("ascent: error: the flight failed: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("; the last state recorded: t = 0 s, height 1400 m above the ellipsoid, "
+                       "speed 0 m/s, mass 19.1969 kg (likely cause: a near-singular state, or "
+                       "tolerances in [integration] tighter than double precision allows)\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(entries(work / "out"), std::vector<std::string>{".ascent.lock"});
+}
+
+// Before: "atmosphere --from 1e300 --to 1e300" printed a height of 301 digits.
+TEST(Cli, AtmosphereRefusesHeightsOutOfRange) {
+  const Outcome r = run_cli("atmosphere --from 1e300 --to 1e300", scratch("atm_range"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "ascent: error: --from and --to must be in [-1e7, 1e7] m\n");
+  EXPECT_TRUE(r.out.empty());
+  const Outcome n = run_cli("atmosphere --from 0 --to 1e7 --step 1e-3", scratch("atm_rows"));
+  EXPECT_EQ(n.status, 2);
+  EXPECT_EQ(n.err, "ascent: error: the table would have more than 1000000 rows: a larger --step\n");
+}

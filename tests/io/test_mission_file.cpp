@@ -98,6 +98,30 @@ TEST_F(MissionFile, EveryExampleParses) {
   EXPECT_GE(count, 7);
 }
 
+// The size guard (docs/mission-file.md, [output]): before, nothing limited the time history.
+TEST_F(MissionFile, TheSizeGuardCountsSamplesAndMaxSamplesRaisesIt) {
+  const std::string fine = kFreeStart + kBall + "[end]\nmax_time_s = 100.0\n\n";
+  // 100 s / 2e-5 s + 1 = 5000001 samples: one over the default limit; 5000000 is allowed.
+  EXPECT_EQ(error_of(fine + "[output]\ninterval_s = 2e-5\n"),
+            at(16, 14) +
+                "the trajectory would hold up to 5000001 samples (max_time_s = 100 s / interval_s "
+                "= 2e-05 s), more than the limit of 5000000: set a larger interval_s, a smaller "
+                "max_time_s in [end], or raise max_samples in [output]");
+  EXPECT_EQ(read(fine + "[output]\ninterval_s = 2.00000001e-5\n").output.interval_s, 2.00000001e-5);
+  EXPECT_EQ(read(fine + "[output]\ninterval_s = 2e-5\nmax_samples = 5000001\n").output.interval_s,
+            2e-5);
+  // Events only, or no trajectory kept: nothing to count.
+  EXPECT_EQ(read(fine + "[output]\ninterval_s = 1e-9\nrecord_trajectory = false\n")
+                .output.record_trajectory,
+            false);
+  EXPECT_EQ(
+      error_of(kFreeStart + kBall + "[end]\nmax_time_s = 1e9\n"),
+      at(1, 1) +
+          "the trajectory would hold up to 10000000001 samples (max_time_s = 1e+09 s / interval_s "
+          "= 0.1 s), more than the limit of 5000000: set a larger interval_s, a smaller "
+          "max_time_s in [end], or raise max_samples in [output]");
+}
+
 TEST_F(MissionFile, CalistoMatchesTheMissionBuiltByCode) {
   const MissionSettings m = read_mission(kExamplesDir / "calisto.toml");
   const MissionSettings c = test_missions::calisto();
@@ -905,7 +929,7 @@ const ErrorCase kErrorCases[] = {
      "@/start_below_centre.toml:5:12: error: 'height_m' must be in (-6356752.314245179, 1e+09], "
      "found -7e+06"},
     {"too_many_samples.toml",  // before: filled the disk, 1 GB in 20 s
-     "@/too_many_samples.toml:17:14: error: the trajectory would hold up to 1e+13 samples "
+     "@/too_many_samples.toml:17:14: error: the trajectory would hold up to 10000000000001 samples "
      "(max_time_s = 1e+12 s / interval_s = 0.1 s), more than the limit of 5000000: set a larger "
      "interval_s, a smaller max_time_s in [end], or raise max_samples in [output]"},
 };
