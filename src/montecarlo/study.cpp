@@ -279,17 +279,22 @@ struct StudyInfo {
       what.push_back("the [dispersions] table");
     // NOTE: a study.json without digests (written before they were recorded) is not compared.
     if (!digests.empty() && !o.digests.empty()) {
+      // The mission file first, by its contents whatever its name; then the data files by name.
+      if (digests[0].digest != o.digests[0].digest)
+        what.push_back("the mission file " + quoted(digests[0].name) + " (its contents changed)");
       std::map<std::string, std::string> there;
-      for (const io::InputDigest& d : o.digests) there.emplace(d.name, d.digest);
-      for (std::size_t i = 0; i < digests.size(); ++i) {
+      for (std::size_t i = 1; i < o.digests.size(); ++i)
+        there.emplace(o.digests[i].name, o.digests[i].digest);
+      for (std::size_t i = 1; i < digests.size(); ++i) {
         const io::InputDigest& d = digests[i];
-        const char* kind = i == 0 ? "the mission file " : "the data file ";
         const auto it = there.find(d.name);
-        if (it == there.end())
-          what.push_back(kind + quoted(d.name) + " (not named there)");
-        else if (it->second != d.digest)
-          what.push_back(kind + quoted(d.name) + " (its contents changed)");
-        if (it != there.end()) there.erase(it);
+        if (it == there.end()) {
+          what.push_back("the data file " + quoted(d.name) + " (not named there)");
+          continue;
+        }
+        if (it->second != d.digest)
+          what.push_back("the data file " + quoted(d.name) + " (its contents changed)");
+        there.erase(it);
       }
       for (const auto& [name, digest] : there)
         what.push_back("the data file " + quoted(name) + " (no longer named)");

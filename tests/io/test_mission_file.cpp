@@ -98,6 +98,18 @@ TEST_F(MissionFile, EveryExampleParses) {
   EXPECT_GE(count, 7);
 }
 
+// Before: an error quoted the input whole (a 10 MB name was quoted in full).
+TEST_F(MissionFile, QuotedInputIsCutToAReadableLength) {
+  const std::string name(1000, 'x');
+  EXPECT_EQ(error_of("[atmosphere]\nmodel = \"" + name + "\"\n" + kFreeStart + kBall),
+            at(2, 9) + "unknown value \"" + std::string(48, 'x') +
+                "...\" (1000 characters) for 'model' (expected one of: \"us76\", \"vacuum\", "
+                "\"exponential\", \"table\")");
+  // A UTF-8 character is never cut in two: 47 ASCII bytes and a 2-byte "é" at bytes 48-49.
+  EXPECT_EQ(ascent::io::quoted_input(std::string(47, 'a') + "\xC3\xA9" + std::string(10, 'b')),
+            "'" + std::string(47, 'a') + "...' (58 characters)");
+}
+
 // The size guard (docs/mission-file.md, [output]): before, nothing limited the time history.
 TEST_F(MissionFile, TheSizeGuardCountsSamplesAndMaxSamplesRaisesIt) {
   const std::string fine = kFreeStart + kBall + "[end]\nmax_time_s = 100.0\n\n";

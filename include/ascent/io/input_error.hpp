@@ -56,8 +56,10 @@ inline std::string quoted_input(std::string_view text, char quote = '\'') {
   if (text.size() <= kQuotedInputLength) return quote + std::string(text) + quote;
   std::size_t n = kQuotedInputLength;
   while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  std::size_t characters = 0;  // UTF-8 characters: the bytes that do not continue one
+  for (const char c : text) characters += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
   return quote + std::string(text.substr(0, n)) + "..." + quote + " (" +
-         std::to_string(text.size()) + " characters)";
+         std::to_string(characters) + " characters)";
 }
 
 }  // namespace ascent::io
