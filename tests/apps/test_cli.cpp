@@ -400,6 +400,17 @@ TEST(Cli, AResumeOrMergeWithAChangedMissionIsRefused) {
       << d.err;
 }
 
+// The same mission under another name is the same study: its digest, not its name, is compared.
+TEST(Cli, AResumeThroughARenamedCopyOfTheMissionIsAccepted) {
+  const fs::path work = scratch("mc_renamed");
+  copy_dispersed_calisto(work);
+  ASSERT_EQ(run_cli("montecarlo m.toml --samples 3 --out a", work).status, 0);
+  fs::copy_file(work / "m.toml", work / "n.toml");
+  const Outcome r = run_cli("montecarlo n.toml --samples 3 --out a --resume", work);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("4 samples (4 resumed, 0 flown, 0 failed)"), std::string::npos) << r.out;
+}
+
 // Before: "ascent: error: position must be finite", with neither time nor state nor cause.
 TEST(Cli, AFailedFlightNamesItsStateAndLikelyCause) {
   const fs::path work = scratch("integrator");
