@@ -13,6 +13,8 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <system_error>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/io/output.hpp"
+#include "ascent/io/result_file.hpp"
 #include "ascent/montecarlo/study.hpp"
 #include "ascent/simulation/simulation.hpp"
 #include "ascent/verification/suite.hpp"
@@ -39,6 +42,11 @@ int run_atmosphere(const std::string& model, double from_m, double to_m, double 
     throw ascent::DomainError("unknown atmosphere model '" + model + "' (expected: us76)");
   if (!(step_m > 0.0)) throw ascent::DomainError("--step must be > 0 m");
   if (!(to_m >= from_m)) throw ascent::DomainError("--to must be >= --from");
+  // NOTE: printf's "%.1f" would write a height of 1e300 m as 301 digits.
+  if (!(from_m >= -1e7 && to_m <= 1e7))
+    throw ascent::DomainError("--from and --to must be in [-1e7, 1e7] m");
+  if ((to_m - from_m) / step_m > 1e6)
+    throw ascent::DomainError("the table would have more than 1000000 rows: a larger --step");
   const ascent::Us1976Atmosphere atmosphere;
   std::printf("%12s %13s %14s %14s %12s %14s\n", "altitude_m", "temperature_K", "pressure_Pa",
               "density_kg_m3", "sound_m_s", "viscosity_Pa_s");
@@ -64,8 +72,16 @@ class TrajectoryRecorder : public ascent::SampleSink {
   }
   void on_sample(const ascent::Sample& s) override {
     track_.push_back(ascent::io::TrackPoint::of(s));
+    last_ = {s.time_s, s.height_m, s.speed_m_s, s.mass_kg};
     background_.on_sample(s);
   }
+  /// What a failed flight's message reports of the latest sample. NOTE: four numbers, not the
+  /// whole Sample, copied at every sample.
+  struct LastState {
+    double time_s = 0.0, height_m = 0.0, speed_m_s = 0.0, mass_kg = 0.0;
+  };
+  /// The latest sample's, if any.
+  const std::optional<LastState>& last() const { return last_; }
   /// Waits for trajectory.csv to be written whole; throws what writing it threw.
   void close() {
     background_.finish();
@@ -78,7 +94,35 @@ class TrajectoryRecorder : public ascent::SampleSink {
   ascent::io::TrajectoryCsvWriter csv_;
   ascent::io::BackgroundSink background_;
   std::vector<ascent::io::TrackPoint> track_;
+  std::optional<LastState> last_;
 };
+
+/// The message of a flight the integrator could not complete: its own words, the last state
+/// recorded before (time, height, speed, mass) and the likely cause.
+std::string flight_failure(const std::string& what, const ascent::MissionSettings& mission,
+                           const std::optional<TrajectoryRecorder::LastState>& last) {
+  std::string text = "the flight failed: " + what;
+  if (!last) return text + " (no state was recorded before; likely cause: the first instants)";
+  const TrajectoryRecorder::LastState& s = *last;
+  char state[256];
+  std::snprintf(state, sizeof state,
+                "; the last state recorded: t = %.6g s, height %.6g m above the ellipsoid, speed "
+                "%.6g m/s, mass %.6g kg",
+                s.time_s, s.height_m, s.speed_m_s, s.mass_kg);
+  text += state;
+  const double polar = mission.planet.polar_radius_m();
+  if (!(s.mass_kg > 1e-3 * mission.vehicle.launch_mass()))
+    text += " (likely cause: the mass nears zero; check the masses of the stages and motors)";
+  else if (!mission.planet.is_flat() && !(s.height_m > -polar))
+    text += " (likely cause: the vehicle reached the planet's centre)";
+  else if (!(s.speed_m_s < 1e5))
+    text += " (likely cause: a speed beyond any vehicle's; check thrust and masses)";
+  else
+    text +=
+        " (likely cause: a near-singular state, or tolerances in [integration] tighter than "
+        "double precision allows)";
+  return text;
+}
 
 /// Runs the plotting script on `dir` and waits for it. NOTE: the interpreter is started with an
 /// argument vector (posix_spawn), never through a shell: a folder is named after the mission file,
@@ -127,39 +171,50 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
   // Everything the file says is checked before anything is written.
   const ascent::MissionSettings mission = ascent::io::read_mission(mission_file);
   if (out_dir.empty()) out_dir = mission_file.stem();
-  fs::create_directories(out_dir);
+  ascent::io::create_output_folder(out_dir);
+  // NOTE: held to the end, plots included: a second run into the folder is refused, not mixed in.
+  const ascent::io::FolderLock lock(out_dir);
+  for (const char* name : kResultFiles) ascent::io::refuse_link(out_dir / name);
   // NOTE: an earlier run's results go before this run writes anything, so that a run that fails
   // leaves none of them to pass for its own. Removing them first is also cheaper than replacing
   // them: on ext4, a file renamed over one that exists (or one truncated) is written to disk at
   // once (auto_da_alloc), which took 1.4–5 ms of a 17 ms run; the removal takes 0.3–0.5 ms. A file
   // that cannot be removed is reported when it is written.
-  for (const char* name : kResultFiles) {
-    std::error_code reported_later;
-    fs::remove(out_dir / name, reported_later);
-  }
-  // NOTE: the time history streams into a .part file, renamed only when the flight completes, so an
+  const auto remove_results = [&] {
+    for (const char* name : kResultFiles) {
+      std::error_code reported_later;
+      fs::remove(out_dir / name, reported_later);
+    }
+  };
+  remove_results();
+  // NOTE: each file is written under a temporary name and renamed when complete
+  // (io/result_file.hpp): the time history is renamed only when the flight completes, so an
   // interrupted or failed run never leaves something that looks like a finished result.
-  const fs::path part = out_dir / "trajectory.csv.part";
   const double interval = mission.output.interval_s;
   const std::size_t expected =
       interval > 0.0
           ? static_cast<std::size_t>(std::min(mission.end.max_time_s / interval + 2.0, 1e6))
           : 0;
-  TrajectoryRecorder recorder(part, expected);
-  const ascent::FlightResult result = ascent::simulate(mission, &recorder);
-  // NOTE: the other files are written while trajectory.csv is still being formatted.
-  ascent::io::write_events_csv(out_dir / "events.csv", result.events);
-  ascent::io::write_summary_json(out_dir / "summary.json", mission, result);
-  ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, recorder.track(),
-                                     result.events);
+  TrajectoryRecorder recorder(out_dir / "trajectory.csv", expected);
+  const ascent::FlightResult result = [&] {
+    try {
+      return ascent::simulate(mission, &recorder);
+    } catch (const ascent::DomainError& e) {
+      throw ascent::DomainError(flight_failure(e.what(), mission, recorder.last()));
+    }
+  }();
   try {
+    // NOTE: the other files are written while trajectory.csv is still being formatted.
+    ascent::io::write_events_csv(out_dir / "events.csv", result.events);
+    ascent::io::write_summary_json(out_dir / "summary.json", mission, result);
+    ascent::io::write_ground_track_kml(out_dir / "ground_track.kml", mission, recorder.track(),
+                                       result.events);
     recorder.close();
   } catch (...) {
-    // NOTE: no partial result: without its time history the others are not left behind either.
-    for (const char* name : kResultFiles) fs::remove(out_dir / name);
+    // NOTE: no partial result: without one of them the others are not left behind either.
+    remove_results();
     throw;
   }
-  fs::rename(part, out_dir / "trajectory.csv");
   std::cout << ascent::io::format_summary_text(mission, result);
   std::cout << "results: " << out_dir.string()
             << "/ (trajectory.csv, events.csv, summary.json, ground_track.kml)\n";
@@ -307,17 +362,18 @@ int main(int argc, char** argv) {
 
   namespace mc = ascent::montecarlo;
   mc::MonteCarloOptions mco;
-  std::string shard;
+  std::string shard, samples_text, seed_text = "1", threads_text = "0";
   auto* montecarlo =
       app.add_subcommand("montecarlo", "Monte Carlo dispersion study (docs/montecarlo.md)");
   montecarlo->add_option("mission", mco.mission, "Mission file with a [dispersions] table")
       ->required();
-  montecarlo->add_option("--samples", mco.samples, "Dispersed flights N (the nominal is added)")
-      ->required()
-      ->check(CLI::NonNegativeNumber);
-  montecarlo->add_option("--threads", mco.threads, "Worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  montecarlo->add_option("--seed", mco.seed, "Random seed")->capture_default_str();
+  // NOTE: read as text and checked here (parse_samples, ...): a number CLI11 converts is printed
+  // in full in its message (1.8e308 as 309 digits), and -1 for an unsigned wraps to 2^64 - 1.
+  montecarlo->add_option("--samples", samples_text, "Dispersed flights N (the nominal is added)")
+      ->required();
+  montecarlo->add_option("--threads", threads_text, "Worker threads (0: all cores)")
+      ->capture_default_str();
+  montecarlo->add_option("--seed", seed_text, "Random seed")->capture_default_str();
   montecarlo->add_option("--out", mco.out, "Output folder")->capture_default_str();
   montecarlo->add_option("--shard", shard, "K/N: fly only the samples with index = K (mod N)");
   montecarlo->add_flag("--resume", mco.resume, "Complete an interrupted study in --out");
@@ -347,6 +403,14 @@ int main(int argc, char** argv) {
     if (atmosphere->parsed()) return run_atmosphere(model, from_m, to_m, step_m);
     if (check->parsed()) return run_check();
     if (montecarlo->parsed()) {
+      try {
+        mco.samples = mc::parse_samples(samples_text);
+        mco.seed = mc::parse_seed(seed_text);
+        mco.threads = mc::parse_threads(threads_text);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "ascent: error: " << e.what() << "\n";
+        return 2;
+      }
       if (!shard.empty()) {
         try {
           mco.shard = mc::parse_shard(shard);

@@ -98,6 +98,42 @@ TEST_F(MissionFile, EveryExampleParses) {
   EXPECT_GE(count, 7);
 }
 
+// Before: an error quoted the input whole (a 10 MB name was quoted in full).
+TEST_F(MissionFile, QuotedInputIsCutToAReadableLength) {
+  const std::string name(1000, 'x');
+  EXPECT_EQ(error_of("[atmosphere]\nmodel = \"" + name + "\"\n" + kFreeStart + kBall),
+            at(2, 9) + "unknown value \"" + std::string(48, 'x') +
+                "...\" (1000 characters) for 'model' (expected one of: \"us76\", \"vacuum\", "
+                "\"exponential\", \"table\")");
+  // A UTF-8 character is never cut in two: 47 ASCII bytes and a 2-byte "é" at bytes 48-49.
+  EXPECT_EQ(ascent::io::quoted_input(std::string(47, 'a') + "\xC3\xA9" + std::string(10, 'b')),
+            "'" + std::string(47, 'a') + "...' (58 characters)");
+}
+
+// The size guard (docs/mission-file.md, [output]): before, nothing limited the time history.
+TEST_F(MissionFile, TheSizeGuardCountsSamplesAndMaxSamplesRaisesIt) {
+  const std::string fine = kFreeStart + kBall + "[end]\nmax_time_s = 100.0\n\n";
+  // 100 s / 2e-5 s + 1 = 5000001 samples: one over the default limit; 5000000 is allowed.
+  EXPECT_EQ(error_of(fine + "[output]\ninterval_s = 2e-5\n"),
+            at(16, 14) +
+                "the trajectory would hold up to 5000001 samples (max_time_s = 100 s / interval_s "
+                "= 2e-05 s), more than the limit of 5000000: set a larger interval_s, a smaller "
+                "max_time_s in [end], or raise max_samples in [output]");
+  EXPECT_EQ(read(fine + "[output]\ninterval_s = 2.00000001e-5\n").output.interval_s, 2.00000001e-5);
+  EXPECT_EQ(read(fine + "[output]\ninterval_s = 2e-5\nmax_samples = 5000001\n").output.interval_s,
+            2e-5);
+  // Events only, or no trajectory kept: nothing to count.
+  EXPECT_EQ(read(fine + "[output]\ninterval_s = 1e-9\nrecord_trajectory = false\n")
+                .output.record_trajectory,
+            false);
+  EXPECT_EQ(
+      error_of(kFreeStart + kBall + "[end]\nmax_time_s = 1e9\n"),
+      at(1, 1) +
+          "the trajectory would hold up to 10000000001 samples (max_time_s = 1e+09 s / interval_s "
+          "= 0.1 s), more than the limit of 5000000: set a larger interval_s, a smaller "
+          "max_time_s in [end], or raise max_samples in [output]");
+}
+
 TEST_F(MissionFile, CalistoMatchesTheMissionBuiltByCode) {
   const MissionSettings m = read_mission(kExamplesDir / "calisto.toml");
   const MissionSettings c = test_missions::calisto();
@@ -890,6 +926,30 @@ const ErrorCase kErrorCases[] = {
      "not greater than 2000 on line 3"},
     {"wind_file_missing_column.toml",
      "@/data/wind.csv:1: error: missing required column 'north_m_s' (found: height_m, east_m_s)"},
+    // reliability (issue 18); before, each of these read without an error
+    {"data_file_is_a_device.toml",  // before: /dev/zero was read without end
+     "@/data_file_is_a_device.toml:14:11: error: cannot open data file '/dev/zero' named by "
+     "'cd_file': not a regular file but a character device"},
+    {"quoted_input_is_cut.toml",  // before: the 5001 characters were quoted whole
+     "@/data/long_field_drag.csv:3:5: error: expected a number, found "
+     "'777777777777777777777777777777777777777777777777...' (5001 characters)"},
+    // missions that cannot fly, refused before flying
+    {"never_lifts_off.toml",  // before: sat on the pad for max_time_s and exited 0
+     "@/never_lifts_off.toml:10:1: error: the vehicle never lifts off: thrust-to-weight at most "
+     "0.972 at t = 61.3 s, in the first stage's burn (0 to 61.3 s); it must exceed 1"},
+    {"zero_mass_at_burnout.toml",  // before: "step size underflow" in flight
+     "@/zero_mass_at_burnout.toml:9:1: error: the vehicle's mass after its last burnout would be 0 "
+     "kg (payload, the last stage's structure and its motors' dry mass): it must be > 0 kg; give "
+     "the stage a structure_mass_kg or its motors a dry_mass_kg"},
+    {"launch_below_centre.toml",  // before: flew and exited 0
+     "@/launch_below_centre.toml:4:12: error: 'height_m' must be in [-10000, 1e+05], found -1e+07"},
+    {"start_below_centre.toml",
+     "@/start_below_centre.toml:5:12: error: 'height_m' must be in (-6356752.314245179, 1e+09], "
+     "found -7e+06"},
+    {"too_many_samples.toml",  // before: filled the disk, 1 GB in 20 s
+     "@/too_many_samples.toml:17:14: error: the trajectory would hold up to 10000000000001 samples "
+     "(max_time_s = 1e+12 s / interval_s = 0.1 s), more than the limit of 5000000: set a larger "
+     "interval_s, a smaller max_time_s in [end], or raise max_samples in [output]"},
 };
 
 class MissionFileCorpus : public ::testing::TestWithParam<ErrorCase> {};
