@@ -1,13 +1,16 @@
 // The ascent command line: parses arguments and calls the library. Exit status: 0 success,
 // 1 a check failed, 2 bad input (one message naming the file, line and column where there is one)
 // or a flight the models refuse.
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -34,6 +37,35 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// ---- signals: SIGINT and SIGTERM stop a Monte Carlo study cleanly (it can be resumed).
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int signal) {
+  g_signal = signal;
+  g_stop.store(true);
+}
+
+/// run_command with the handlers installed for its duration; 130 after a SIGINT, 143 after a
+/// SIGTERM (the shell's conventions).
+int run_montecarlo_with_signals(ascent::montecarlo::MonteCarloOptions options) {
+  g_stop.store(false);
+  g_signal = 0;
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  struct sigaction old_int {
+  }, old_term{};
+  sigaction(SIGINT, &action, &old_int);
+  sigaction(SIGTERM, &action, &old_term);
+  options.stop = &g_stop;
+  const int status = ascent::montecarlo::run_command(options);
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  return status == 143 && g_signal == SIGINT ? 130 : status;
+}
 
 const fs::path kSourceDir = ASCENT_SOURCE_DIR;
 
@@ -419,7 +451,7 @@ int main(int argc, char** argv) {
           return 2;
         }
       }
-      return mc::run_command(mco);
+      return run_montecarlo_with_signals(mco);
     }
     if (merge->parsed()) return mc::merge_command(merge_dirs, merge_out);
     if (proj->parsed()) return run_analytic_projectile(projectile);

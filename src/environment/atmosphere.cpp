@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-#include "ascent/io/csv.hpp"
+#include "ascent/math/number_text.hpp"
 
 namespace ascent {
 
@@ -471,7 +471,7 @@ AtmosphereState ExponentialAtmosphere::at(double height_m) const {
   s.density_gradient_kg_m4 = -s.density_kg_m3 / scale_height_m;
   if (!std::isfinite(s.density_kg_m3))
     throw DomainError("ExponentialAtmosphere: density overflows at height " +
-                      io::format_number(height_m) + " m");
+                      format_number(height_m) + " m");
   s.temperature_K = temperature_K;
   s.pressure_Pa = s.density_kg_m3 * kAirGasConstant * temperature_K;
   s.speed_of_sound_m_s = speed_of_sound(temperature_K);
@@ -522,28 +522,6 @@ TabulatedAtmosphere::TabulatedAtmosphere(std::vector<double> altitude_m,
   top_ln_density_slope_ = std::min(0.0, (ln_density_[n - 1] - ln_density_[n - 2]) / span);
 }
 
-TabulatedAtmosphere TabulatedAtmosphere::from_csv(const std::filesystem::path& file) {
-  static const std::vector<std::string> kColumns = {"altitude_m", "temperature_K", "pressure_Pa",
-                                                    "density_kg_m3"};
-  const io::NumericTable table = io::read_numeric_csv(file, kColumns);
-  if (table.rows.size() < 2)
-    throw io::InputError(file, table.line_of_row.front(), 0,
-                         "a tabulated atmosphere needs at least 2 data rows, found 1");
-  std::array<std::size_t, 4> idx{};
-  for (std::size_t c = 0; c < 4; ++c) idx[c] = table.index_of(kColumns[c]);
-  io::require_strictly_increasing(table, idx[0], file);
-  const char* const kWhat[4] = {"", "temperature_K must be > 0", "pressure_Pa must be > 0",
-                                "density_kg_m3 must be > 0"};
-  for (std::size_t r = 0; r < table.rows.size(); ++r)
-    for (std::size_t c = 1; c < 4; ++c)
-      if (!(table.rows[r][idx[c]] > 0.0))
-        throw io::InputError(
-            file, table.line_of_row[r], table.column_of_field[r][idx[c]],
-            std::string(kWhat[c]) + ", found " + io::format_number(table.rows[r][idx[c]]));
-  return TabulatedAtmosphere(table.column(idx[0]), table.column(idx[1]), table.column(idx[2]),
-                             table.column(idx[3]));
-}
-
 AtmosphereState TabulatedAtmosphere::at(double height_m) const {
   require_finite(height_m, "TabulatedAtmosphere: height");
   AtmosphereState s;
@@ -575,7 +553,7 @@ Atmosphere::Atmosphere(AtmosphereModel model, double density_scale)
     : model_(std::move(model)), density_scale_(density_scale) {
   if (!std::isfinite(density_scale_) || density_scale_ < 0.0)
     throw DomainError("Atmosphere: density_scale must be finite and >= 0, got " +
-                      io::format_number(density_scale_));
+                      format_number(density_scale_));
   if (const auto* e = std::get_if<ExponentialAtmosphere>(&model_)) e->validate();
 }
 

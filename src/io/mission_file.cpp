@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "ascent/analytic/kepler.hpp"
+#include "ascent/io/atmosphere_table.hpp"
 #include "ascent/io/csv.hpp"
 #include "ascent/io/rasp_eng.hpp"
 #include "ascent/io/text_file.hpp"
@@ -881,9 +882,9 @@ void read_atmosphere(Table& root, PlanetModel planet, MissionSettings& m) {
       if (!t->has("file")) t->missing("file", " (model = \"table\")");
       const fs::path file = *t->data_file("file");
       model = guarded(root.source(), t->value_at("file"), [&] {
-        if (root.source().cache() == nullptr) return TabulatedAtmosphere::from_csv(file);
+        if (root.source().cache() == nullptr) return io::read_tabulated_atmosphere(file);
         return root.source().cache()->get(root.source().cache()->atmospheres, file.string(),
-                                          [&] { return TabulatedAtmosphere::from_csv(file); });
+                                          [&] { return io::read_tabulated_atmosphere(file); });
       });
       break;
     }

@@ -12,7 +12,7 @@
 #include <system_error>
 #include <utility>
 
-#include "ascent/io/number_text.hpp"
+#include "ascent/math/number_text.hpp"
 #include "ascent/io/result_file.hpp"
 
 namespace ascent::io {

@@ -8,7 +8,7 @@
 #include <system_error>
 
 #include "ascent/io/input_error.hpp"
-#include "ascent/io/number_text.hpp"
+#include "ascent/math/number_text.hpp"
 #include "ascent/io/text_file.hpp"
 
 namespace ascent::io {

@@ -8,7 +8,6 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -26,10 +25,10 @@
 #include "ascent/environment/frames.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
-#include "ascent/io/number_text.hpp"
 #include "ascent/io/result_file.hpp"
 #include "ascent/io/text_file.hpp"
-#include "ascent/montecarlo/random.hpp"
+#include "ascent/math/number_text.hpp"
+#include "ascent/math/random.hpp"
 #include "ascent/montecarlo/statistics.hpp"
 #include "ascent/simulation/simulation.hpp"
 
@@ -327,11 +326,11 @@ std::string row_line(long index, bool ok, const std::string& reason,
   append_field(s, reason);
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     s += ',';
-    if (input_given == nullptr || (*input_given)[i]) io::append_number(s, inputs[i]);
+    if (input_given == nullptr || (*input_given)[i]) append_number(s, inputs[i]);
   }
   for (std::size_t k = 0; k < outcome_count; ++k) {
     s += ',';
-    io::append_number(s, outcomes[k]);
+    append_number(s, outcomes[k]);
   }
   return s + '\n';
 }
@@ -705,9 +704,9 @@ Reports make_reports(const StudyInfo& info, const std::vector<Row>& rows) {
        "<Style id=\"ellipse\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle>"
        "<PolyStyle><color>200000ff</color></PolyStyle></Style>\n";
   auto coord = [&](double lon_deg, double lat_deg) {
-    io::append_number(k, lon_deg);
+    append_number(k, lon_deg);
     k += ',';
-    io::append_number(k, lat_deg);
+    append_number(k, lat_deg);
     k += ",0 ";
   };
   k += "<Placemark><name>launch site</name><Point><coordinates>";
@@ -724,8 +723,8 @@ Reports make_reports(const StudyInfo& info, const std::vector<Row>& rows) {
   }
   k += "</Folder>\n<Folder><name>dispersion ellipses</name>\n";
   for (const DispersionEllipse& el : ellipses) {
-    k += "<Placemark><name>" + io::format_number(el.k) + " sigma (" +
-         io::format_number(std::round(el.probability * 1000.0) / 10.0) +
+    k += "<Placemark><name>" + format_number(el.k) + " sigma (" +
+         format_number(std::round(el.probability * 1000.0) / 10.0) +
          " %)</name><styleUrl>#ellipse</styleUrl><Polygon><tessellate>1</tessellate>"
          "<outerBoundaryIs><LinearRing><coordinates>";
     const double th = el.orientation_deg * kDegToRad;
@@ -749,16 +748,6 @@ void write_reports(const fs::path& folder, const StudyInfo& info, const std::vec
   const Reports r = make_reports(info, rows);
   write_text(folder / "statistics.json", r.statistics);
   write_text(folder / "dispersion.kml", r.kml);
-}
-
-// ---- signals -------------------------------------------------------------------------------
-
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void on_signal(int signal) {
-  g_signal = signal;
-  g_stop.store(true);
 }
 
 }  // namespace
@@ -1049,36 +1038,7 @@ void merge_studies(const std::vector<fs::path>& inputs, const fs::path& out) {
 }
 
 int run_command(const MonteCarloOptions& options) {
-  MonteCarloOptions o = options;
-  g_stop.store(false);
-  g_signal = 0;
-  struct sigaction action {};
-  action.sa_handler = on_signal;
-  sigemptyset(&action.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  sigaction(SIGINT, &action, &old_int);
-  sigaction(SIGTERM, &action, &old_term);
-  struct Restore {
-    struct sigaction* i;
-    struct sigaction* t;
-    ~Restore() {
-      sigaction(SIGINT, i, nullptr);
-      sigaction(SIGTERM, t, nullptr);
-    }
-  } restore{&old_int, &old_term};
-  // The caller's flag and the signals both stop the run.
-  std::atomic<bool> watching{true};
-  std::thread watcher;
-  if (options.stop != nullptr) {
-    watcher = std::thread([&] {
-      while (watching.load()) {
-        if (options.stop->load()) g_stop.store(true);
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-    });
-  }
-  o.stop = &g_stop;
+  const MonteCarloOptions& o = options;
   int status = 0;
   try {
     const StudyResult r = run_study(o);
@@ -1092,14 +1052,12 @@ int run_command(const MonteCarloOptions& options) {
                    "ascent montecarlo: interrupted: %ld of %ld samples are in %s; run the same "
                    "command with --resume to complete the study\n",
                    r.written, r.total, (o.out / "samples.csv").string().c_str());
-      status = g_signal == SIGINT ? 130 : 143;
+      status = 143;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", error_text(e).c_str());
     status = 2;
   }
-  watching.store(false);
-  if (watcher.joinable()) watcher.join();
   return status;
 }
 

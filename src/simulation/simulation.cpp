@@ -55,6 +55,7 @@ const char* to_string(EventKind kind) {
 namespace {
 
 struct CartesianSystem {
+  using State = ascent::State;
   /// x = (r, v, m): ṙ = v and ṁ independent of x, which cartesian_jacobian's W keeps exactly.
   static constexpr int second_order_dimension = 3;
   const FlightModel* model = nullptr;
@@ -86,6 +87,7 @@ struct CartesianSystem {
 };
 
 struct FlightPathSystem {
+  using State = ascent::State;
   const FlightModel* model = nullptr;
   long* evaluations = nullptr;
   void operator()(const State& x, State& dxdt, double t) const {

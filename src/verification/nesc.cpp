@@ -130,7 +130,7 @@ struct SimHistory {
       --i;
     if (!(std::abs(rows[i][time_column] - t_s) < kMatch_s))
       throw io::InputError(file, 0, 0,
-                           "no row within 0.002 s of t = " + io::format_number(t_s) + " s");
+                           "no row within 0.002 s of t = " + format_number(t_s) + " s");
     return rows[i][j];
   }
 };

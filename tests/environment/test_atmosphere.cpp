@@ -21,6 +21,7 @@
 
 #include "../support/scratch_directory.hpp"
 #include "ascent/environment/atmosphere.hpp"
+#include "ascent/io/atmosphere_table.hpp"
 #include "ascent/io/input_error.hpp"
 
 namespace ascent {
@@ -500,7 +501,7 @@ TEST(AtmosphereTabulated, RejectsBadData) {
 
 TEST(AtmosphereTabulated, FromCsvMatchesUs1976) {
   // tests/data/atmosphere/us76_0_30km.csv: US 1976 every 1 km, 0-30 km, 6 significant digits.
-  const auto t = TabulatedAtmosphere::from_csv(std::filesystem::path(ASCENT_TEST_DATA_DIR) /
+  const auto t = io::read_tabulated_atmosphere(std::filesystem::path(ASCENT_TEST_DATA_DIR) /
                                                "atmosphere" / "us76_0_30km.csv");
   ASSERT_EQ(t.altitude_m().size(), 31u);
   const Us1976Atmosphere us;
@@ -528,7 +529,7 @@ class AtmosphereTabulatedCsv : public ::testing::Test {
   }
   std::string error_of(const std::filesystem::path& p) {
     try {
-      (void)TabulatedAtmosphere::from_csv(p);
+      (void)io::read_tabulated_atmosphere(p);
     } catch (const io::InputError& e) {
       return e.what();
     }
@@ -560,7 +561,7 @@ TEST_F(AtmosphereTabulatedCsv, ColumnOrderIsFreeAndExtraColumnsIgnored) {
   const auto p = write(
       "density_kg_m3,note_id,altitude_m,pressure_Pa,temperature_K\n"
       "1.2,7,0,100000,288\n1.0,8,2000,80000,276\n");
-  const auto t = TabulatedAtmosphere::from_csv(p);
+  const auto t = io::read_tabulated_atmosphere(p);
   EXPECT_EQ(t.at(2000.0).density_kg_m3, 1.0);
   EXPECT_EQ(t.at(0.0).temperature_K, 288.0);
   EXPECT_NEAR(t.at(1000.0).pressure_Pa, std::sqrt(1e5 * 8e4), 1e-8);

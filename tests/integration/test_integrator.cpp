@@ -4,6 +4,7 @@
 // step. On y' = y in every component, exact y = e^t.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "ascent/integration/integrator.hpp"
@@ -13,6 +14,7 @@ using namespace ascent;
 namespace {
 
 struct Growth7 {
+  using State = std::array<double, 7>;
   long* evaluations = nullptr;
   void operator()(const State& y, State& dy, double) const {
     ++*evaluations;
@@ -28,7 +30,7 @@ IntegratorSettings settings(double tolerance) {
 
 /// Starts `integ` afresh at y = 1, t = 0 with `kind`, counting evaluations in n.
 void start_at_one(Integrator<Growth7>& integ, long& n, StepperKind kind) {
-  State y0;
+  Growth7::State y0;
   y0.fill(1.0);
   integ.initialize(Growth7{&n}, y0, 0.0, false, kind);
 }
@@ -54,7 +56,7 @@ TEST(Integrator, ARestartAtAKinkFromTheEndPointCostsNoEvaluation) {
     EXPECT_NEAR(at_one, std::exp(1.0), 1e-7 * std::exp(1.0));
     EXPECT_NEAR(at_two, std::exp(2.0), 1e-7 * std::exp(2.0));
     // From another state (a jump) the restart evaluates f again.
-    State jumped = integ.current_state();
+    Growth7::State jumped = integ.current_state();
     jumped[6] += 1.0;
     const long before_jump = n;
     integ.initialize(Growth7{&n}, jumped, 2.0, true, kind);

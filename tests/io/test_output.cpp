@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "../support/missions.hpp"
-#include "ascent/io/number_text.hpp"
+#include "ascent/math/number_text.hpp"
 #include "ascent/io/output.hpp"
 #include "ascent/simulation/simulation.hpp"
 

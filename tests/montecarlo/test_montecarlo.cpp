@@ -18,7 +18,7 @@
 
 #include "../support/scratch_directory.hpp"
 #include "ascent/io/mission_file.hpp"
-#include "ascent/montecarlo/random.hpp"
+#include "ascent/math/random.hpp"
 #include "ascent/montecarlo/statistics.hpp"
 #include "ascent/montecarlo/study.hpp"
 #include "ascent/simulation/simulation.hpp"

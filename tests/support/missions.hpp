@@ -7,7 +7,7 @@
 
 #include "ascent/io/csv.hpp"
 #include "ascent/io/rasp_eng.hpp"
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/mission.hpp"
 
 namespace ascent::test_missions {
 

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "ascent/guidance/powered_explicit_guidance.hpp"
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/mission.hpp"
 #include "ascent/vehicle/propulsion.hpp"
 
 namespace ascent {

@@ -173,10 +173,7 @@ class TabulatedAtmosphere {
   TabulatedAtmosphere(std::vector<double> altitude_m, std::vector<double> temperature_K,
                       std::vector<double> pressure_Pa, std::vector<double> density_kg_m3);
 
-  /// Reads a CSV file with the columns altitude_m, temperature_K, pressure_Pa, density_kg_m3 (any
-  /// order; other columns are ignored; format of io/csv.hpp). Throws io::InputError with file, line
-  /// and column on a bad file, including non-increasing altitude and non-positive T, p or rho.
-  static TabulatedAtmosphere from_csv(const std::filesystem::path& file);
+  /// (io/atmosphere_table.hpp reads one from a CSV file.)
 
   AtmosphereState at(double height_m) const;
 

@@ -15,10 +15,13 @@
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 
-#include "ascent/dynamics/flight_model.hpp"
+#include <array>
+
 #include "ascent/integration/dop853.hpp"
 #include "ascent/integration/dormand_prince.hpp"
+#include "ascent/integration/integrator_settings.hpp"
 #include "ascent/integration/rosenbrock_w.hpp"
+#include "ascent/math/types.hpp"
 
 namespace ascent {
 
@@ -29,15 +32,20 @@ namespace ascent {
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 
+/// System: the right-hand side, a function object with its State (a std::array) as
+/// System::State; its dimension is the steppers' (a longer state changes no integrator).
 template <class System>
 class Integrator {
  public:
+  using State = typename System::State;
+  static constexpr std::size_t N = std::tuple_size_v<State>;
+
   explicit Integrator(const IntegratorSettings& s)
       : settings_(s),
         dopri5_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
         dop853_({s.absolute_tolerance, s.relative_tolerance, s.max_step_s}),
-        rosenbrock_(
-            RosenbrockW34<7>::Settings{{s.absolute_tolerance, s.relative_tolerance, s.max_step_s}}),
+        rosenbrock_(typename RosenbrockW34<N>::Settings{
+            {s.absolute_tolerance, s.relative_tolerance, s.max_step_s}}),
         kind_(s.stepper) {
     if (!(s.relative_tolerance > 0.0 && s.absolute_tolerance >= 0.0 &&
           s.parachute_relative_tolerance > 0.0 && s.parachute_absolute_tolerance >= 0.0))
@@ -176,8 +184,8 @@ class Integrator {
       d0 += (x0[i] / sc) * (x0[i] / sc);
       d1 += (f0[i] / sc) * (f0[i] / sc);
     }
-    d0 = std::sqrt(d0 / 7.0);
-    d1 = std::sqrt(d1 / 7.0);
+    d0 = std::sqrt(d0 / static_cast<double>(N));
+    d1 = std::sqrt(d1 / static_cast<double>(N));
     const double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
     for (std::size_t i = 0; i < x0.size(); ++i) x1[i] = x0[i] + h0 * f0[i];
     system_(x1, f1, t0 + h0);
@@ -187,7 +195,7 @@ class Integrator {
           settings_.absolute_tolerance + settings_.relative_tolerance * std::abs(x0[i]);
       d2 += ((f1[i] - f0[i]) / sc) * ((f1[i] - f0[i]) / sc);
     }
-    d2 = std::sqrt(d2 / 7.0) / h0;
+    d2 = std::sqrt(d2 / static_cast<double>(N)) / h0;
     const double dmax = std::max(d1, d2);
     const double h1 =
         dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dmax, 1.0 / (order + 1));
@@ -221,10 +229,10 @@ class Integrator {
 
   IntegratorSettings settings_;
   System system_{};
-  DormandPrince5<7> dopri5_;
-  Dop853<7> dop853_;
+  DormandPrince5<N> dopri5_;
+  Dop853<N> dop853_;
   boost::numeric::odeint::runge_kutta4<State> rk4_;
-  RosenbrockW34<7> rosenbrock_;
+  RosenbrockW34<N> rosenbrock_;
   StepperKind kind_;
   double t_prev_ = 0.0, t_ = 0.0, dt_ = 0.0;
   State x_prev_{}, x_{};

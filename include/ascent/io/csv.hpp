@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "ascent/io/input_error.hpp"
-#include "ascent/io/number_text.hpp"  // format_number, for the messages
+#include "ascent/math/number_text.hpp"  // format_number, for the messages
 
 namespace ascent::io {
 

@@ -29,8 +29,8 @@
 #include <vector>
 
 #include "ascent/io/input_error.hpp"
-#include "ascent/montecarlo/dispersion.hpp"
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/dispersion.hpp"
+#include "ascent/mission/mission.hpp"
 
 namespace ascent::io {
 

@@ -19,7 +19,7 @@
 
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/result_file.hpp"
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/mission.hpp"
 #include "ascent/simulation/results.hpp"
 
 namespace ascent::io {

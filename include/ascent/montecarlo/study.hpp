@@ -3,7 +3,7 @@
 // number of threads or shards (docs/montecarlo.md).
 //
 // Sample 0 is the nominal flight (the file as written, no dispersion); samples 1..N each draw
-// every dispersed parameter from the generator of montecarlo/random.hpp seeded by (seed, index)
+// every dispersed parameter from the generator of math/random.hpp seeded by (seed, index)
 // alone. Workers (std::thread) take sample indices from an atomic counter; rows go to
 // samples.csv in index order through a reorder buffer and are flushed as written, so the file is
 // always a prefix of the finished study and an interrupted run keeps every row written. A resumed
@@ -31,7 +31,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ascent/montecarlo/dispersion.hpp"
+#include "ascent/mission/dispersion.hpp"
 
 namespace ascent::montecarlo {
 
@@ -116,10 +116,11 @@ void merge_studies(const std::vector<std::filesystem::path>& inputs,
 /// Recomputes statistics.json and dispersion.kml from samples.csv and study.json in `folder`.
 void write_study_reports(const std::filesystem::path& folder);
 
-/// `ascent montecarlo`: run_study with SIGINT/SIGTERM stopping it cleanly, a summary on stdout,
-/// errors on stderr (one line). Returns the exit status: 0 complete, 2 an error (bad input, a
-/// folder in use, a file that cannot be written), 130 (SIGINT) or 143 (SIGTERM, or a stop flag)
-/// when interrupted, after a message saying how to resume.
+/// `ascent montecarlo`: run_study with a summary on stdout, errors on stderr (one line). Returns
+/// the exit status: 0 complete, 2 an error (bad input, a folder in use, a file that cannot be
+/// written), 143 when options.stop stopped it, after a message saying how to resume. NOTE: the
+/// library installs no signal handler; the command line's (apps/) sets the stop flag on SIGINT
+/// and SIGTERM.
 int run_command(const MonteCarloOptions& options);
 
 /// `ascent montecarlo-merge DIR... --out OUT`: merge_studies with a summary on stdout and errors

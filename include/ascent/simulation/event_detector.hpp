@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "ascent/simulation/flight_point.hpp"
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/mission.hpp"
 
 namespace ascent {
 

@@ -19,7 +19,7 @@
 
 #include "ascent/dynamics/flight_model.hpp"
 #include "ascent/simulation/flight_point.hpp"
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/mission.hpp"
 #include "ascent/simulation/results.hpp"
 
 namespace ascent {

@@ -11,7 +11,7 @@
 // actions are landed on exactly.
 #pragma once
 
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/mission.hpp"
 #include "ascent/simulation/results.hpp"
 
 namespace ascent {

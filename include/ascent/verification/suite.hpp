@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "ascent/simulation/mission.hpp"
+#include "ascent/mission/mission.hpp"
 #include "ascent/simulation/results.hpp"
 
 namespace ascent::verification {

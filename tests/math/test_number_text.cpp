@@ -4,7 +4,7 @@
 //  - append_fixed: printf's "%.Nf" (C11 7.21.6.1, glibc rounding the exact binary value) is the
 //    reference, to the character: random values over 12 decades and every decimal count, exact
 //    halfway points, signed zero, values rounding to zero, the fallback beyond 2^43 and non-finite.
-#include "ascent/io/number_text.hpp"
+#include "ascent/math/number_text.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ascent::io {
+namespace ascent {
 namespace {
 
 std::string printf_fixed(double value, int decimals) {
@@ -142,4 +142,4 @@ TEST(NumberText, LongNumbersInTextAreShortened) {
 }
 
 }  // namespace
-}  // namespace ascent::io
+}  // namespace ascent

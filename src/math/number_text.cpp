@@ -1,4 +1,4 @@
-#include "ascent/io/number_text.hpp"
+#include "ascent/math/number_text.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace ascent::io {
+namespace ascent {
 
 void append_number(std::string& out, double value) {
   // NOTE: std::to_chars writes a negative NaN "-nan"; a NaN's sign means nothing in a result.
@@ -100,4 +100,4 @@ std::string shorten_long_numbers(std::string text) {
   return out;
 }
 
-}  // namespace ascent::io
+}  // namespace ascent

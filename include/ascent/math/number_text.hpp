@@ -10,7 +10,7 @@
 
 #include <string>
 
-namespace ascent::io {
+namespace ascent {
 
 /// Appends the shortest decimal text that reads back as `value`: 0.1 → "0.1", 1e-07 → "1e-07",
 /// -0.0 → "-0".
@@ -37,4 +37,4 @@ inline constexpr double kLongestFixed = 1e17;
 /// digits.
 std::string shorten_long_numbers(std::string text);
 
-}  // namespace ascent::io
+}  // namespace ascent
