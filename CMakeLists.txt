@@ -20,6 +20,8 @@ find_package(GeographicLib REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# NLopt (Debian libnlopt-dev): the SLSQP solver of `ascent target` and `ascent optimize`.
+find_package(NLopt 2.7 REQUIRED)
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
 add_library(ascent_warnings INTERFACE)
@@ -44,7 +46,7 @@ get_target_property(ASCENT_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INC
 target_include_directories(ascent SYSTEM PUBLIC ${ASCENT_TOML_INCLUDE})
 target_compile_definitions(ascent PUBLIC TOML_HEADER_ONLY=1)
 target_link_libraries(ascent PUBLIC Eigen3::Eigen Boost::headers ${ASCENT_GEOGRAPHICLIB}
-                      nlohmann_json::nlohmann_json PRIVATE ascent_warnings)
+                      nlohmann_json::nlohmann_json NLopt::nlopt PRIVATE ascent_warnings)
 
 target_compile_definitions(ascent PUBLIC ASCENT_VERSION="${PROJECT_VERSION}"
                            ASCENT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -52,20 +54,11 @@ target_compile_definitions(ascent PUBLIC ASCENT_VERSION="${PROJECT_VERSION}"
 add_executable(ascent_cli apps/ascent/main.cpp)
 set_target_properties(ascent_cli PROPERTIES OUTPUT_NAME ascent)
 target_link_libraries(ascent_cli PRIVATE ascent CLI11::CLI11 ascent_warnings)
-# NOTE: linked whole as a static position-independent executable where the toolchain can: no
-# dynamic loader, libc and libm bound at link time. `ascent run examples/calisto.toml`, medians of
-# 40 runs alternating with the dynamic build: 19.8 → 17.6 ms in a slow phase of the machine, 18.4 →
-# 16.7 in a faster one; `ascent --help` 4.8 → 3.8 ms. A plain -static ran as fast but started
-# 1.3 ms slower where an exception is thrown (CLI11's --help, every error): its unwinder sorts all
-# the frame entries at the first throw, where a static PIE's finds them through the program
-# headers, as a dynamic executable's does.
-include(CheckLinkerFlag)
-check_linker_flag(CXX -static-pie ASCENT_HAS_STATIC_PIE)
-if(ASCENT_HAS_STATIC_PIE)
-  target_link_options(ascent_cli PRIVATE -static-pie)
-else()
-  target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
-endif()
+# NOTE: the C++ runtime is linked in (-static-libstdc++ -static-libgcc): loading libstdc++ was most
+# of the command's start. The command was once a static position-independent executable
+# (-static-pie: 19.8 → 17.6 ms for `ascent run examples/calisto.toml`); Debian ships NLopt as a
+# shared library only, so the command is now dynamic, with libc, libm and libnlopt loaded at start.
+target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
 
 if(ASCENT_BUILD_TESTS)
   enable_testing()

@@ -2,7 +2,7 @@
 # Installs the Debian packages ascent needs to build, test and plot. Skips what is already present.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libboost-dev libgeographiclib-dev libtomlplusplus-dev
-          libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev hyperfine python3
+          libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libnlopt-dev hyperfine python3
           python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,6 @@
 // The ascent command line: parses arguments and calls the library. Exit status: 0 success,
 // 1 a check failed, 2 bad input (one message naming the file, line and column where there is one)
-// or a flight the models refuse.
+// or a flight the models refuse, 3 targeting or optimization that did not converge.
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,6 +26,7 @@
 #include "ascent/io/output.hpp"
 #include "ascent/montecarlo/study.hpp"
 #include "ascent/simulation/simulation.hpp"
+#include "ascent/targeting/mission_targeting.hpp"
 #include "ascent/verification/suite.hpp"
 
 namespace fs = std::filesystem;
@@ -123,10 +124,8 @@ int run_plots(const fs::path& dir) {
 constexpr const char* kResultFiles[] = {"trajectory.csv", "events.csv", "summary.json",
                                         "ground_track.kml"};
 
-int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
-  // Everything the file says is checked before anything is written.
-  const ascent::MissionSettings mission = ascent::io::read_mission(mission_file);
-  if (out_dir.empty()) out_dir = mission_file.stem();
+/// Flies `mission` and writes what `ascent run` writes in `out_dir`, printing the summary.
+void fly_and_write(const ascent::MissionSettings& mission, const fs::path& out_dir) {
   fs::create_directories(out_dir);
   // NOTE: an earlier run's results go before this run writes anything, so that a run that fails
   // leaves none of them to pass for its own. Removing them first is also cheaper than replacing
@@ -161,9 +160,53 @@ int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
   }
   fs::rename(part, out_dir / "trajectory.csv");
   std::cout << ascent::io::format_summary_text(mission, result);
+}
+
+int run_flight(const fs::path& mission_file, fs::path out_dir, bool plots) {
+  // Everything the file says is checked before anything is written.
+  const ascent::MissionSettings mission = ascent::io::read_mission(mission_file);
+  if (out_dir.empty()) out_dir = mission_file.stem();
+  fly_and_write(mission, out_dir);
   std::cout << "results: " << out_dir.string()
             << "/ (trajectory.csv, events.csv, summary.json, ground_track.kml)\n";
   return plots ? run_plots(out_dir) : 0;
+}
+
+/// `ascent target` and `ascent optimize`: solves the [targeting] table, then writes solved.toml,
+/// iterations.csv and the solved flight's results. Exit status 3 when not converged.
+int run_targeting(const fs::path& mission_file, fs::path out_dir, bool optimize) {
+  namespace tg = ascent::targeting;
+  using Document = ascent::io::MissionDocument;
+  // Everything the file says is checked, and the start point flown, before anything is written.
+  const Document document(mission_file, Document::Parameters::targeting);
+  const tg::MissionSolution s = tg::solve_mission(document, optimize, [](const std::string& line) {
+    std::cout << line << "\n" << std::flush;
+  });
+  if (out_dir.empty()) out_dir = mission_file.stem();
+  fs::create_directories(out_dir);
+  tg::write_solved_toml(out_dir / "solved.toml", document, s.solution.parameters);
+  tg::write_iterations_csv(out_dir / "iterations.csv", s.problem, s.solution);
+  fly_and_write(s.solved, out_dir);
+  const tg::Solution& r = s.solution;
+  std::cout << (optimize ? "optimization: " : "targeting: ") << r.stop_reason << " after "
+            << r.iterations << " iterations, " << r.evaluations << " flights\n";
+  for (std::size_t i = 0; i < r.parameters.size(); ++i)
+    std::printf("  %s = %.10g\n", s.problem.parameters[i].path.c_str(), r.parameters[i]);
+  for (std::size_t k = 0; k < r.residuals.size(); ++k)
+    std::printf("  residual %s = %.6g (tolerance %.6g)\n",
+                tg::to_string(s.problem.goals[k].quantity), r.residuals[k],
+                s.problem.goals[k].tolerance);
+  if (optimize) std::printf("  objective = %.10g\n", r.objective);
+  std::cout << "results: " << out_dir.string()
+            << "/ (solved.toml, iterations.csv, trajectory.csv, events.csv, summary.json, "
+               "ground_track.kml)\n";
+  if (r.converged) return 0;
+  std::cerr << "ascent: error: " << (optimize ? "optimization" : "targeting")
+            << " did not converge (" << r.stop_reason << "); the best point is written";
+  if (s.missed.empty()) std::cerr << " (it meets every goal)";
+  std::cerr << "\n";
+  for (const std::string& m : s.missed) std::cerr << "  goal missed: " << m << "\n";
+  return 3;
 }
 
 // ---- ascent analytic: seed 2's closed forms and the two-body quantities, printed with units.
@@ -327,6 +370,17 @@ int main(int argc, char** argv) {
   merge->add_option("dirs", merge_dirs, "Shard folders")->required();
   merge->add_option("--out", merge_out, "Output folder")->capture_default_str();
 
+  std::string target_file, target_out;
+  auto* target = app.add_subcommand(
+      "target", "Solve a mission's [targeting] parameters for its goals (docs/guidance.md)");
+  target->add_option("mission", target_file, "Mission file with a [targeting] table")->required();
+  target->add_option("--out", target_out, "Output folder (default: named after the mission file)");
+  auto* optimize = app.add_subcommand(
+      "optimize", "Optimize a mission's [targeting] objective under its goals (docs/guidance.md)");
+  optimize->add_option("mission", target_file, "Mission file with a [targeting] table")->required();
+  optimize->add_option("--out", target_out,
+                       "Output folder (default: named after the mission file)");
+
   auto* check = app.add_subcommand(
       "check", "Run the verification suite (closed forms, NASA check cases, cross-checks)");
 
@@ -346,6 +400,8 @@ int main(int argc, char** argv) {
     if (plot->parsed()) return run_plots(plot_dir);
     if (atmosphere->parsed()) return run_atmosphere(model, from_m, to_m, step_m);
     if (check->parsed()) return run_check();
+    if (target->parsed()) return run_targeting(target_file, target_out, false);
+    if (optimize->parsed()) return run_targeting(target_file, target_out, true);
     if (montecarlo->parsed()) {
       if (!shard.empty()) {
         try {

@@ -24,6 +24,7 @@
 #include "ascent/io/csv.hpp"
 #include "ascent/io/rasp_eng.hpp"
 #include "ascent/io/text_file.hpp"
+#include "ascent/targeting/problem.hpp"
 
 namespace ascent::io {
 
@@ -1611,7 +1612,7 @@ const toml::node* parent_of(const toml::table& document, const std::vector<PathS
       next = t->get(step.key);
       if (next == nullptr) {
         why = "the mission file has no " + in_quotes(path_text(steps, k + 1)) +
-              " (a dispersion replaces a number in a table that the file has)";
+              " (a parameter replaces a number in a table that the file has)";
         return nullptr;
       }
     } else {
@@ -1648,18 +1649,24 @@ const toml::node* parent_of(const toml::table& document, const std::vector<PathS
 
 /// The number at the end of `steps` in `document` (nullopt when the key is absent: the reader's
 /// default applies); `why` is set when the path leads nowhere or to something else than a number.
+/// The node at the end of `steps` (nullptr when the key is absent or the path leads nowhere; `why`
+/// is set in the second case).
+const toml::node* node_at(const toml::table& document, const std::vector<PathStep>& steps,
+                          std::string& why) {
+  const toml::node* parent = parent_of(document, steps, why);
+  if (parent == nullptr) return nullptr;
+  const PathStep& last = steps.back();
+  return last.key.empty() ? parent->as_array()->get(last.index) : parent->as_table()->get(last.key);
+}
+
 std::optional<double> nominal_at(const toml::table& document, const std::vector<PathStep>& steps,
                                  std::string& why) {
-  const toml::node* parent = parent_of(document, steps, why);
-  if (parent == nullptr) return std::nullopt;
-  const PathStep& last = steps.back();
-  const toml::node* n =
-      last.key.empty() ? parent->as_array()->get(last.index) : parent->as_table()->get(last.key);
+  const toml::node* n = node_at(document, steps, why);
   if (n == nullptr) return std::nullopt;
   if (const auto* i = n->as_integer()) return static_cast<double>(i->get());
   if (const auto* f = n->as_floating_point()) return f->get();
-  why = "a dispersion replaces a number, but " + in_quotes(path_text(steps, steps.size())) +
-        " is " + type_name(*n);
+  why = "a parameter replaces a number, but " + in_quotes(path_text(steps, steps.size())) + " is " +
+        type_name(*n);
   return std::nullopt;
 }
 
@@ -1736,12 +1743,135 @@ std::vector<Dispersion> read_dispersions(const Source& source, const toml::table
   return out;
 }
 
-/// Reads a parsed mission; `dispersions` (if given) receives the [dispersions] entries.
+// ---- targeting and optimization
+
+/// The entries of a table keyed by parameter path or quantity name: each a table.
+template <class F>
+void for_each_entry(const Source& source, const toml::node* node, std::string_view name,
+                    std::string_view expected, F&& f) {
+  if (node == nullptr) return;
+  const auto* table = node->as_table();
+  if (table == nullptr)
+    source.fail(*node, "expected a table [" + std::string(name) + "], found " + type_name(*node));
+  for (const auto& [key, entry] : *table) {
+    const auto* t = entry.as_table();
+    if (t == nullptr)
+      source.fail(entry, "expected a table " + std::string(expected) + " for " +
+                             in_double_quotes(key.str()) + ", found " + type_name(entry));
+    f(std::string(key.str()), location_of(key.source()), *t);
+  }
+}
+
+targeting::FilePosition position_of(Location at) { return {at.line, at.column}; }
+
+targeting::TargetingSettings read_targeting(const Source& source, Table& t) {
+  targeting::TargetingSettings out;
+  out.table = position_of(t.location());
+  out.relative_tolerance =
+      t.number_or("relative_tolerance", out.relative_tolerance, closed(1e-14, 1e-3));
+  out.max_iterations = t.integer_or("max_iterations", out.max_iterations, 1, 10000);
+  if (t.has("objective")) {
+    out.objective_at = position_of(t.value_at("objective"));
+    using targeting::ObjectiveKind;
+    out.objective = t.choice<ObjectiveKind>(
+                         "objective",
+                         {{"maximize_final_mass", ObjectiveKind::maximize_final_mass},
+                          {"maximize_payload_mass", ObjectiveKind::maximize_payload_mass},
+                          {"minimize_propellant_used", ObjectiveKind::minimize_propellant_used},
+                          {"maximize_apogee_height", ObjectiveKind::maximize_apogee_height},
+                          {"maximize_range", ObjectiveKind::maximize_range}},
+                         std::nullopt)
+                        .first;
+  }
+  if (!t.has("parameters"))
+    t.missing("parameters", " (name at least one free parameter by its key path)");
+  for_each_entry(
+      source, t.get("parameters"), "targeting.parameters", "{ min = ..., max = ... }",
+      [&](const std::string& path, Location at, const toml::table& entry) {
+        if (split_path(path).empty())
+          source.fail(at, "not a parameter path: " + in_double_quotes(path) +
+                              " (write keys separated by '.', array elements as [index], e.g. "
+                              "\"steering.phases[1].elevation_deg\")");
+        Table e(source, entry, "targeting.parameters." + in_double_quotes(path), false,
+                {"min", "max", "start"});
+        targeting::Parameter p;
+        p.path = path;
+        p.key = position_of(at);
+        p.min = e.required_number("min");
+        p.max = e.required_number("max");
+        if (!(p.max > p.min))
+          e.fail_at("max", "'max' must be > 'min' (" + format_number(p.min) + "), found " +
+                               format_number(p.max));
+        p.start = e.number_or("start", std::numeric_limits<double>::quiet_NaN());
+        if (e.has("start") && !(p.start >= p.min && p.start <= p.max))
+          e.fail_at("start", "'start' must lie in [min, max] = [" + format_number(p.min) + ", " +
+                                 format_number(p.max) + "], found " + format_number(p.start));
+        e.finish();
+        out.parameters.push_back(std::move(p));
+      });
+  if (out.parameters.empty()) t.fail_at("parameters", "[targeting.parameters] names no parameter");
+  for_each_entry(source, t.get("goals"), "targeting.goals", "{ value = ..., tolerance = ... }",
+                 [&](const std::string& name, Location at, const toml::table& entry) {
+                   targeting::Goal g;
+                   g.key = position_of(at);
+                   std::vector<std::string> names;
+                   bool known = false;
+                   for (const auto& q : targeting::kQuantityNames) {
+                     names.emplace_back(q.name);
+                     if (name == q.name) {
+                       g.quantity = q.quantity;
+                       known = true;
+                     }
+                   }
+                   if (!known) {
+                     std::string message = "unknown goal quantity " + in_double_quotes(name) +
+                                           " (a flight reports: " + join(names) + ")";
+                     if (const auto near = nearest(name, names))
+                       message = "unknown goal quantity " + in_double_quotes(name) +
+                                 " (did you mean " + in_double_quotes(*near) + "?)";
+                     source.fail(at, message);
+                   }
+                   Table e(source, entry, "targeting.goals." + in_double_quotes(name), false,
+                           {"value", "min", "max", "tolerance"});
+                   int given = 0;
+                   for (const auto& [key, kind] : {std::pair{"value", targeting::GoalKind::equal},
+                                                   std::pair{"min", targeting::GoalKind::at_least},
+                                                   std::pair{"max", targeting::GoalKind::at_most}})
+                     if (e.has(key)) {
+                       if (++given > 1)
+                         e.fail_at(key, "a goal gives one of 'value', 'min' or 'max'; remove " +
+                                            in_quotes(key));
+                       g.kind = kind;
+                       g.value = e.required_number(key);
+                     }
+                   if (given == 0)
+                     source.fail(at, "missing 'value' (or 'min', 'max') in the goal " +
+                                         in_double_quotes(name));
+                   g.tolerance = e.required_number("tolerance", kPositive);
+                   e.finish();
+                   out.goals.push_back(g);
+                 });
+  if (out.objective == targeting::ObjectiveKind::maximize_payload_mass) {
+    const bool free = std::any_of(out.parameters.begin(), out.parameters.end(), [](const auto& p) {
+      return p.path == "vehicle.payload_mass_kg";
+    });
+    if (!free)
+      source.fail(Location{out.objective_at.line, out.objective_at.column},
+                  "the objective \"maximize_payload_mass\" needs \"vehicle.payload_mass_kg\" "
+                  "among [targeting.parameters]");
+  }
+  t.finish();
+  return out;
+}
+
+/// Reads a parsed mission; `dispersions` (if given) receives the [dispersions] entries, and
+/// `targeting` (if given) the [targeting] table.
 MissionSettings read_document(const Source& source, const toml::table& document,
-                              std::vector<Dispersion>* dispersions) {
+                              std::vector<Dispersion>* dispersions,
+                              std::optional<targeting::TargetingSettings>* targeting) {
   std::vector<std::string_view> keys{"mission",     "planet", "atmosphere", "wind",
                                      "launch",      "start",  "vehicle",    "steering",
-                                     "integration", "end",    "output"};
+                                     "integration", "end",    "output",     "targeting"};
   // [dispersions] is known only when it is a table of dispersions: each entry a table, or keyed by
   // a parameter path (holding a '.'). Anything else stays an unknown table, as before the table
   // existed.
@@ -1776,36 +1906,91 @@ MissionSettings read_document(const Source& source, const toml::table& document,
     if (dispersions != nullptr)
       *dispersions = read_dispersions(source, *dispersion_node->as_table());
   }
+  // NOTE: a trial's read (none wanted) leaves the table alone, as a Monte Carlo sample's does.
+  if (targeting != nullptr) {
+    if (std::optional<Table> t = root.table("targeting", {"parameters", "goals", "objective",
+                                                          "relative_tolerance", "max_iterations"}))
+      *targeting = read_targeting(source, *t);
+  } else {
+    (void)root.get("targeting");
+  }
   root.finish();
   return m;
 }
 
-/// Checks every dispersion's path: it must lead to a number of the file (or to a key the reader
-/// knows, taking its default), and the mission must read with the law's centre value there.
-/// Returns the parsed paths and the nominal values (nullopt: the reader's default).
-void check_dispersions(const Source& source, const toml::table& document,
-                       const std::vector<Dispersion>& dispersions,
-                       std::vector<std::vector<PathStep>>& paths,
-                       std::vector<std::optional<double>>& nominal) {
+/// A parameter path to check, and the values the mission must read with there.
+struct PathCheck {
+  const std::string& path;
+  Location at;
+  const char* what;                                    ///< "the dispersion of", "the parameter"
+  std::vector<std::pair<double, const char*>> values;  ///< each with a note: "", ", its min"
+};
+
+/// Checks every parameter's path: it must lead to a number of the file (or to a key the reader
+/// knows, taking its default), and the mission must read with each of the check's values there.
+/// Returns the parsed paths and the numbers the file writes there (nullopt: the reader's default).
+void check_paths(const Source& source, const toml::table& document,
+                 const std::vector<PathCheck>& checks, std::vector<std::vector<PathStep>>& paths,
+                 std::vector<std::optional<double>>& nominal) {
   paths.clear();
   nominal.clear();
-  for (const Dispersion& d : dispersions) {
-    const Location at{d.line, d.column};
-    std::vector<PathStep> steps = split_path(d.path);
+  for (const PathCheck& c : checks) {
+    std::vector<PathStep> steps = split_path(c.path);
     std::string why;
     std::optional<double> value = nominal_at(document, steps, why);
     if (!why.empty())
-      source.fail(at, "unknown parameter path " + in_double_quotes(d.path) + ": " + why);
-    toml::table trial = document;
-    set_number(trial, steps, d.centre());
-    try {
-      (void)read_document(Source(source.file(), source.cache()), trial, nullptr);
-    } catch (const InputError& e) {
-      source.fail(at, "the dispersion of " + in_double_quotes(d.path) + " (at " +
-                          format_number(d.centre()) + "): " + e.message());
+      source.fail(c.at, "unknown parameter path " + in_double_quotes(c.path) + ": " + why);
+    for (const auto& [trial_value, note] : c.values) {
+      toml::table trial = document;
+      set_number(trial, steps, trial_value);
+      try {
+        (void)read_document(Source(source.file(), source.cache()), trial, nullptr, nullptr);
+      } catch (const InputError& e) {
+        source.fail(c.at, std::string(c.what) + " " + in_double_quotes(c.path) + " (at " +
+                              format_number(trial_value) + note + "): " + e.message());
+      }
     }
     paths.push_back(std::move(steps));
     nominal.push_back(value);
+  }
+}
+
+std::vector<PathCheck> checks_of(const std::vector<Dispersion>& dispersions) {
+  std::vector<PathCheck> checks;
+  for (const Dispersion& d : dispersions)
+    checks.push_back({d.path, {d.line, d.column}, "the dispersion of", {{d.centre(), ""}}});
+  return checks;
+}
+
+/// The targeting parameters' checks: the mission reads at the start and at both bounds, and the
+/// file writes the number (solved.toml replaces it there). Sets each parameter's start (the file's
+/// number where the table gives none) and the position of its number token.
+void check_targeting(const Source& source, const toml::table& document,
+                     targeting::TargetingSettings& settings,
+                     std::vector<std::vector<PathStep>>& paths,
+                     std::vector<std::optional<double>>& nominal) {
+  std::vector<PathCheck> checks;
+  for (const targeting::Parameter& p : settings.parameters)
+    checks.push_back({p.path,
+                      {p.key.line, p.key.column},
+                      "the parameter",
+                      {{p.min, ", its min"}, {p.max, ", its max"}}});
+  check_paths(source, document, checks, paths, nominal);
+  for (std::size_t i = 0; i < settings.parameters.size(); ++i) {
+    targeting::Parameter& p = settings.parameters[i];
+    const Location at{p.key.line, p.key.column};
+    if (!nominal[i])
+      source.fail(at, "the mission file writes no number at " + in_double_quotes(p.path) +
+                          ": write it (its default) in the file, where solved.toml will give "
+                          "the solution");
+    std::string why;
+    const Location value = location_of(node_at(document, paths[i], why)->source());
+    p.value = {value.line, value.column};
+    if (std::isnan(p.start)) p.start = *nominal[i];
+    if (!(p.start >= p.min && p.start <= p.max))
+      source.fail(at, "the start of " + in_double_quotes(p.path) + " (" + format_number(p.start) +
+                          ") lies outside [min, max] = [" + format_number(p.min) + ", " +
+                          format_number(p.max) + "]");
   }
 }
 
@@ -1815,13 +2000,14 @@ MissionSettings read_mission(const std::filesystem::path& file) {
   const Source source(file);
   const toml::table document = parse_document(source);
   std::vector<Dispersion> dispersions;
-  MissionSettings m = read_document(source, document, &dispersions);
-  if (!dispersions.empty()) {
-    DataCache cache;
-    std::vector<std::vector<PathStep>> paths;
-    std::vector<std::optional<double>> nominal;
-    check_dispersions(Source(file, &cache), document, dispersions, paths, nominal);
-  }
+  std::optional<targeting::TargetingSettings> targeting;
+  MissionSettings m = read_document(source, document, &dispersions, &targeting);
+  DataCache cache;
+  std::vector<std::vector<PathStep>> paths;
+  std::vector<std::optional<double>> nominal;
+  if (!dispersions.empty())
+    check_paths(Source(file, &cache), document, checks_of(dispersions), paths, nominal);
+  if (targeting) check_targeting(Source(file, &cache), document, *targeting, paths, nominal);
   return m;
 }
 
@@ -1829,20 +2015,35 @@ struct MissionDocument::Impl {
   fs::path file;
   toml::table document;
   std::vector<Dispersion> dispersions;
+  std::optional<targeting::TargetingSettings> targeting;
   std::vector<std::vector<PathStep>> paths;
   std::vector<std::optional<double>> nominal_values;
   MissionSettings nominal;
   mutable DataCache cache;
 };
 
-MissionDocument::MissionDocument(const std::filesystem::path& file)
+MissionDocument::MissionDocument(const std::filesystem::path& file, Parameters parameters)
     : impl_(std::make_shared<Impl>()) {
   Impl& d = *impl_;
   d.file = file;
   const Source source(file, &d.cache);
   d.document = parse_document(source);
-  d.nominal = read_document(source, d.document, &d.dispersions);
-  check_dispersions(source, d.document, d.dispersions, d.paths, d.nominal_values);
+  d.nominal = read_document(source, d.document, &d.dispersions, &d.targeting);
+  // NOTE: both tables are checked whichever sets the paths that read(values) writes.
+  std::vector<std::vector<PathStep>> paths;
+  std::vector<std::optional<double>> nominal;
+  check_paths(source, d.document, checks_of(d.dispersions), paths, nominal);
+  if (parameters == Parameters::dispersions) {
+    d.paths = std::move(paths);
+    d.nominal_values = std::move(nominal);
+  }
+  if (d.targeting) check_targeting(source, d.document, *d.targeting, paths, nominal);
+  if (parameters == Parameters::targeting) {
+    if (!d.targeting)
+      source.fail(Location{1, 1}, "missing required table [targeting] (the parameters and goals)");
+    d.paths = std::move(paths);
+    d.nominal_values = std::move(nominal);
+  }
 }
 
 MissionDocument::~MissionDocument() = default;
@@ -1854,6 +2055,9 @@ const std::vector<montecarlo::Dispersion>& MissionDocument::dispersions() const 
 }
 const std::vector<std::optional<double>>& MissionDocument::nominal_values() const {
   return impl_->nominal_values;
+}
+const std::optional<targeting::TargetingSettings>& MissionDocument::targeting() const {
+  return impl_->targeting;
 }
 
 struct MissionDocument::Workspace::Impl {
@@ -1880,7 +2084,7 @@ MissionSettings MissionDocument::read(const std::vector<double>& values,
   // with this sample's values, whatever samples it served before.
   toml::table& document = workspace.impl_->document;
   for (std::size_t i = 0; i < values.size(); ++i) set_number(document, d.paths[i], values[i]);
-  return read_document(Source(d.file, &d.cache, Checks::values), document, nullptr);
+  return read_document(Source(d.file, &d.cache, Checks::values), document, nullptr, nullptr);
 }
 
 }  // namespace ascent::io

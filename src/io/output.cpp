@@ -336,6 +336,10 @@ void write_events_csv(const std::filesystem::path& file, const std::vector<Event
   write_file(file, std::move(text));
 }
 
+void write_text_file(const std::filesystem::path& file, std::string text) {
+  write_file(file, std::move(text));
+}
+
 // ---- summary.json ---------------------------------------------------------------------------
 
 void write_summary_json(const std::filesystem::path& file, const MissionSettings& mission,

@@ -150,9 +150,9 @@ TEST(Cli, EveryMalformedMissionExitsWithStatus2AndWritesNothing) {
       expected = e.what();
     }
     ASSERT_FALSE(expected.empty()) << name << " is not malformed";
-    for (const char* verb : {"run", "validate"}) {
+    for (const char* verb : {"run", "validate", "target", "optimize"}) {
       const std::string args = std::string(verb) + " \"" + entry.path().string() + "\"" +
-                               (std::string(verb) == "run" ? " --out out" : "");
+                               (std::string(verb) != "validate" ? " --out out" : "");
       const Outcome r = run_cli(args, work);
       EXPECT_EQ(r.status, 2) << name << " " << verb;
       EXPECT_EQ(r.err, expected + "\n") << name << " " << verb;
@@ -161,6 +161,70 @@ TEST(Cli, EveryMalformedMissionExitsWithStatus2AndWritesNothing) {
     }
   }
   EXPECT_GE(n, 25);
+}
+
+// `ascent target`: a progress line per iteration, the solved files, exit status 0.
+TEST(Cli, TargetWritesTheSolutionAndTheSolvedFlight) {
+  const fs::path work = scratch("target");
+  const Outcome r = run_cli(
+      "target \"" + std::string(ASCENT_EXAMPLES_DIR) + "/orbital_launcher_target.toml\" --out out",
+      work);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_EQ(r.out.rfind("iteration 1 (flights 1): steering.phases[1].elevation_deg[1][1] = 84;", 0),
+            0u)
+      << r.out;
+  EXPECT_NE(r.out.find("targeting: goals met after"), std::string::npos) << r.out;
+  for (const char* f : {"solved.toml", "iterations.csv", "trajectory.csv", "events.csv",
+                        "summary.json", "ground_track.kml"})
+    EXPECT_GT(fs::file_size(work / "out" / f), 100u) << f;
+  const std::string csv = slurp(work / "out" / "iterations.csv");
+  EXPECT_EQ(csv.rfind("flight,iteration,kind,steering.phases[1].elevation_deg[1][1],"
+                      "residual_orbit.apoapsis_height_m,residual_orbit.periapsis_height_m,"
+                      "objective\n1,1,iterate,84,",
+                      0),
+            0u)
+      << csv;
+}
+
+// Goals out of reach (a 300 km apoapsis, where the kick's bounds give 375 km at least): exit
+// status 3, the best point written, and each goal missed named with its miss.
+TEST(Cli, TargetOutOfReachExitsWithStatus3AndNamesTheGoalMissed) {
+  const fs::path work = scratch("target_out_of_reach");
+  fs::create_directories(work);
+  std::string text = slurp(fs::path(ASCENT_EXAMPLES_DIR) / "orbital_launcher_target.toml");
+  const std::string goal = "value = 500000.0";
+  ASSERT_NE(text.find(goal), std::string::npos);
+  text.replace(text.find(goal), goal.size(), "value = 300000.0");
+  // NOTE: appended piece by piece: operator+ chains trip GCC 12's false -Wrestrict.
+  std::string absolute = "\"";
+  absolute += ASCENT_EXAMPLES_DIR;
+  absolute += "/data/";
+  const std::string data = "\"data/";
+  for (std::size_t p = 0; (p = text.find(data, p)) != std::string::npos; p += absolute.size())
+    text.replace(p, data.size(), absolute);
+  std::ofstream(work / "low.toml") << text;
+  const Outcome r = run_cli("target low.toml --out out", work);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("ascent: error: targeting did not converge"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("goal missed: orbit.apoapsis_height_m: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("goal missed: orbit.periapsis_height_m"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(work / "out" / "solved.toml"));
+  EXPECT_TRUE(fs::exists(work / "out" / "summary.json"));
+}
+
+// `ascent optimize` of a file without an objective, and a goal that the flight does not report:
+// exit status 2, one message at the table or the goal, nothing written.
+TEST(Cli, TargetingBadInputExitsWithStatus2AndWritesNothing) {
+  const fs::path work = scratch("optimize_no_objective");
+  const std::string file = std::string(ASCENT_EXAMPLES_DIR) + "/orbital_launcher_target.toml";
+  const Outcome r = run_cli("optimize \"" + file + "\" --out out", work);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("orbital_launcher_target.toml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(": error: ascent optimize needs an 'objective' in [targeting]"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(work / "out"));
 }
 
 TEST(Cli, CheckRunsTheVerificationSuite) {

@@ -18,6 +18,10 @@
 //    terminal speed).
 //  - two_stage_sounding_rocket.toml (VSB-30): the published apogee band and the staging sequence.
 //  - orbital_launcher.toml: a stable low Earth orbit and the insertion cut-off.
+//  - orbital_launcher_target.toml, calisto_target.toml: as written, the flights of the files they
+//    come from (the same numbers: the start points); solved by `ascent target`'s library, the
+//    solution flown as `ascent run solved.toml` flies it (the file's own tolerance) meets the goals
+//    within their tolerances.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,6 +36,7 @@
 
 #include "ascent/io/mission_file.hpp"
 #include "ascent/simulation/simulation.hpp"
+#include "ascent/targeting/mission_targeting.hpp"
 
 namespace {
 
@@ -387,6 +392,52 @@ void check_orbital_launcher(const Flight& f) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// orbital_launcher_target.toml, calisto_target.toml
+
+/// Solves the example's [targeting] table and flies the solution at the file's own settings:
+/// every goal is met within its tolerance (the trials flew at a tighter tolerance; the difference
+/// is the integration error, metres against the launcher's 500 m, centimetres against Calisto's
+/// 1e-5 deg ≈ 1 m). Returns the solved flight.
+FlightResult solve_and_fly(const std::string& name) {
+  const io::MissionDocument document(kExamplesDir / (name + ".toml"),
+                                     io::MissionDocument::Parameters::targeting);
+  const targeting::MissionSolution s = targeting::solve_mission(document, false);
+  EXPECT_TRUE(s.solution.converged) << s.solution.stop_reason;
+  const FlightResult r = simulate(s.solved);
+  for (const targeting::Goal& g : s.problem.goals) {
+    const std::optional<double> q = targeting::quantity_of(g.quantity, s.solved, r);
+    EXPECT_TRUE(q.has_value()) << targeting::to_string(g.quantity);
+    EXPECT_LE(std::abs(targeting::residual_of(g, q)), g.tolerance)
+        << targeting::to_string(g.quantity);
+  }
+  std::printf("%s: solved in %d iterations, %d flights\n", name.c_str(), s.solution.iterations,
+              s.solution.evaluations);
+  return r;
+}
+
+void check_orbital_launcher_target(const Flight& f) {
+  // As written, the kick ends at 83.5 deg: orbital_launcher.toml's flight, checked there.
+  check_orbital_launcher(f);
+  // Solved for a 250 x 500 km orbit: still the launcher's sequence, a low Earth orbit.
+  const FlightResult r = solve_and_fly("orbital_launcher_target");
+  EXPECT_EQ(r.summary.termination, "orbit insertion");
+}
+
+void check_calisto_target(const Flight& f) {
+  // As written: calisto.toml's flight (rail at 85 deg towards the north), checked there.
+  check_calisto(f);
+  // Solved: the landing point 600 m north-east; the apogee stays within 1% of calisto.toml's
+  // 3302 m above the pad (the rail is tilted by under 1 deg more and turned: the ascent loses
+  // under cos(5.6 deg)/cos(5 deg) − 1 ≈ 0.1% of its vertical impulse).
+  const FlightResult r = solve_and_fly("calisto_target");
+  ASSERT_TRUE(r.summary.apogee.has_value());
+  EXPECT_NEAR(r.summary.apogee->height_above_launch_m, 3302.0, 33.0);
+  ASSERT_TRUE(r.summary.impact.has_value());
+  EXPECT_NEAR(r.summary.impact->downrange_m, 600.0, 2.0);
+  EXPECT_NEAR(r.summary.impact_bearing_rad / kDeg, 45.0, 0.2);
+}
+
+// ---------------------------------------------------------------------------------------------
 
 using Check = std::function<void(const Flight&)>;
 
@@ -402,6 +453,8 @@ const std::map<std::string, Check>& checks() {
       {"drag_projectile", check_drag_projectile},
       {"two_stage_sounding_rocket", check_two_stage_sounding_rocket},
       {"orbital_launcher", check_orbital_launcher},
+      {"orbital_launcher_target", check_orbital_launcher_target},
+      {"calisto_target", check_calisto_target},
   };
   return table;
 }

@@ -770,7 +770,7 @@ const ErrorCase kErrorCases[] = {
     {"unknown_top_level_table.toml",
      "@/unknown_top_level_table.toml:13:2: error: unknown table [dispersions] (valid tables: "
      "mission, planet, atmosphere, wind, launch, start, vehicle, steering, integration, end, "
-     "output)"},
+     "output, targeting)"},
     {"key_does_not_apply.toml",
      "@/key_does_not_apply.toml:3:1: error: 'scale_height_m' in [atmosphere] does not apply with "
      "model = \"us76\""},
@@ -883,6 +883,22 @@ const ErrorCase kErrorCases[] = {
      "not greater than 2000 on line 3"},
     {"wind_file_missing_column.toml",
      "@/data/wind.csv:1: error: missing required column 'north_m_s' (found: height_m, east_m_s)"},
+    // [targeting]: parameters by key path, goals by the quantities a flight reports
+    {"targeting_unknown_path.toml",
+     "@/targeting_unknown_path.toml:17:1: error: unknown parameter path "
+     "\"vehicle.stages[1].structure_mass_kg\": 'vehicle.stages[1]' is out of range: "
+     "'vehicle.stages' has 1 element(s), indexed from 0"},
+    {"targeting_not_a_number.toml",
+     "@/targeting_not_a_number.toml:17:1: error: unknown parameter path \"vehicle.name\": a "
+     "parameter replaces a number, but 'vehicle.name' is a string"},
+    {"targeting_bounds_reversed.toml",
+     "@/targeting_bounds_reversed.toml:17:60: error: 'max' must be > 'min' (2), found 0.5"},
+    {"targeting_start_outside_bounds.toml",
+     "@/targeting_start_outside_bounds.toml:17:73: error: 'start' must lie in [min, max] = [0.5, "
+     "2], found 3"},
+    {"targeting_unknown_goal.toml",
+     "@/targeting_unknown_goal.toml:17:1: error: unknown goal quantity \"apogee.height\" (did you "
+     "mean \"apogee.height_m\"?)"},
 };
 
 class MissionFileCorpus : public ::testing::TestWithParam<ErrorCase> {};

@@ -30,13 +30,15 @@
 #include "ascent/io/input_error.hpp"
 #include "ascent/montecarlo/dispersion.hpp"
 #include "ascent/simulation/mission.hpp"
+#include "ascent/targeting/problem.hpp"
 
 namespace ascent::io {
 
 /// Reads and validates a mission file. Data files are resolved relative to the mission file's
 /// folder. Throws InputError (file, line, column, message) for every mistake; never returns a
 /// half-built mission. A [dispersions] table (Monte Carlo, docs/montecarlo.md) is checked —
-/// laws, and each parameter path read once at the law's centre value — but not applied.
+/// laws, and each parameter path read once at the law's centre value — but not applied; so is a
+/// [targeting] table (each parameter path read at its bounds, the start within them).
 MissionSettings read_mission(const std::filesystem::path& file);
 
 /// A mission file parsed once and read many times with the numbers of its [dispersions]
@@ -44,9 +46,14 @@ MissionSettings read_mission(const std::filesystem::path& file);
 /// Copies share the parsed file; read() is const and safe to call from several threads.
 class MissionDocument {
  public:
+  /// Whose paths read(values) writes: the [dispersions] entries' (Monte Carlo) or the
+  /// [targeting] parameters' (targeting and optimization).
+  enum class Parameters { dispersions, targeting };
   /// Parses and reads `file` as read_mission does; throws InputError for every mistake, an
-  /// unknown parameter path at its key in [dispersions].
-  explicit MissionDocument(const std::filesystem::path& file);
+  /// unknown parameter path at its key in [dispersions] or [targeting.parameters]. With
+  /// Parameters::targeting the file must have a [targeting] table.
+  explicit MissionDocument(const std::filesystem::path& file,
+                           Parameters parameters = Parameters::dispersions);
   ~MissionDocument();
 
   const std::filesystem::path& file() const;
@@ -54,11 +61,13 @@ class MissionDocument {
   const MissionSettings& nominal() const;
   /// The [dispersions] entries, sorted by path (empty without the table).
   const std::vector<montecarlo::Dispersion>& dispersions() const;
-  /// For each dispersion, the number written at its path in the file; nullopt where the file
-  /// leaves the key out (the reader's default applies).
+  /// The [targeting] table (nullopt without it), each parameter's start and number position set.
+  const std::optional<targeting::TargetingSettings>& targeting() const;
+  /// For each parameter (dispersion or targeting parameter), the number written at its path in
+  /// the file; nullopt where the file leaves the key out (the reader's default applies).
   const std::vector<std::optional<double>>& nominal_values() const;
-  /// The mission with values[i] written at dispersions()[i].path (values.size() must equal
-  /// dispersions().size()). Throws InputError when a value is out of the key's range (the
+  /// The mission with values[i] written at the i-th parameter's path (values.size() must equal
+  /// the number of parameters). Throws InputError when a value is out of the key's range (the
   /// location is then 0:0; the message names the key).
   MissionSettings read(const std::vector<double>& values) const;
 

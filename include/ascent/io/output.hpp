@@ -104,6 +104,10 @@ void write_ground_track_kml(const std::filesystem::path& file, const MissionSett
                             const std::vector<TrackPoint>& trajectory,
                             const std::vector<EventRecord>& events);
 
+/// Writes `text` to `file` in one go (truncating it); InputError on any failure (the writers'
+/// own way of writing their files, for the files other commands write: solved.toml).
+void write_text_file(const std::filesystem::path& file, std::string text);
+
 /// The short human summary the command line prints, one quantity per line, each with its unit:
 /// termination and final time, apogee, rail exit, max dynamic pressure, Mach, speed and
 /// acceleration, burnouts, impact or orbit, integration statistics.

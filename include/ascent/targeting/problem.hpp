@@ -1,0 +1,92 @@
+// The [targeting] table of a mission file, as read (docs/mission-file.md, "Targeting and
+// optimization"): the free parameters, named by their mission-key path, with bounds and start
+// values; the goals, each a quantity the flight reports (summary.json names) with a value (or a
+// one-sided limit) and a tolerance; and, for `ascent optimize`, an objective.
+//
+// Plain data: the mission-file reader (io/) fills it, the solver (targeting/solver.hpp) uses it.
+// Every value is in the unit its name carries (the file's units: degrees, metres, kilograms).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ascent::targeting {
+
+/// A position in the mission file (1-based; 0: none).
+struct FilePosition {
+  int line = 0;
+  int column = 0;
+};
+
+/// A free parameter: the number at `path` in the mission file.
+struct Parameter {
+  std::string path;  ///< e.g. "steering.phases[1].elevation_deg[1][1]"
+  double min = 0.0;
+  double max = 0.0;
+  double start = 0.0;
+  FilePosition key;    ///< the parameter's key in [targeting.parameters], for messages
+  FilePosition value;  ///< the number token at `path`, replaced in solved.toml
+};
+
+/// The quantities a goal or an objective may name: summary.json's names (docs/output-files.md),
+/// and the final and propellant masses.
+enum class Quantity {
+  orbit_periapsis_height_m,
+  orbit_apoapsis_height_m,
+  orbit_semi_major_axis_m,
+  orbit_eccentricity,
+  orbit_inclination_deg,
+  orbit_specific_energy_J_kg,
+  apogee_height_m,
+  apogee_height_above_launch_m,
+  apogee_downrange_m,
+  impact_latitude_deg,
+  impact_longitude_deg,
+  impact_downrange_m,
+  final_time_s,
+  final_mass_kg,
+  propellant_used_kg,
+};
+
+/// Every quantity with its name as written in the file, in the enum's order.
+struct QuantityName {
+  Quantity quantity;
+  const char* name;
+};
+extern const QuantityName kQuantityNames[15];
+const char* to_string(Quantity q);
+
+/// How a goal is met: |q − value| ≤ tolerance, q ≥ min − tolerance, or q ≤ max + tolerance.
+enum class GoalKind { equal, at_least, at_most };
+
+struct Goal {
+  Quantity quantity = Quantity::final_mass_kg;
+  GoalKind kind = GoalKind::equal;
+  double value = 0.0;      ///< the value, min or max
+  double tolerance = 0.0;  ///< > 0, in the quantity's unit
+  FilePosition key;        ///< the goal's key in [targeting.goals]
+};
+
+enum class ObjectiveKind {
+  none,  ///< targeting: meet the goals
+  maximize_final_mass,
+  maximize_payload_mass,  ///< a parameter's value: vehicle.payload_mass_kg
+  minimize_propellant_used,
+  maximize_apogee_height,
+  maximize_range,  ///< the impact point's downrange distance
+};
+
+struct TargetingSettings {
+  std::vector<Parameter> parameters;  ///< in the file's order
+  std::vector<Goal> goals;            ///< in the file's order
+  ObjectiveKind objective = ObjectiveKind::none;
+  FilePosition table;         ///< the [targeting] table's header
+  FilePosition objective_at;  ///< the objective's value
+  /// The flights' relative (and absolute) integration tolerance while solving: tighter than a
+  /// single run's so that the finite differences see the parameters, not the integration noise.
+  double relative_tolerance = 1e-10;
+  int max_iterations = 60;  ///< solver iterations (each costs 1 + parameters flights)
+};
+
+}  // namespace ascent::targeting

@@ -1,0 +1,172 @@
+// Targeting a mission file's flight (targeting/mission_targeting.hpp): the orbital launcher's pitch
+// kick solved for a 250 x 300 km orbit from ten start points, solved.toml's text, a goal that the
+// flight does not report, and an optimization's constraint residuals.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "../support/scratch_directory.hpp"
+#include "ascent/io/mission_file.hpp"
+#include "ascent/io/text_file.hpp"
+#include "ascent/simulation/simulation.hpp"
+#include "ascent/targeting/mission_targeting.hpp"
+
+using namespace ascent;
+using namespace ascent::targeting;
+namespace fs = std::filesystem;
+using Document = io::MissionDocument;
+
+namespace {
+
+const fs::path kExamples = ASCENT_EXAMPLES_DIR;
+
+/// Writes an example's text, edited, into `dir`: its data files named by absolute paths.
+fs::path write_example(const test_support::ScratchDirectory& dir, const std::string& name,
+                       std::string text) {
+  // NOTE: appended piece by piece: operator+ chains trip GCC 12's false -Wrestrict.
+  std::string data = "\"";
+  data += (kExamples / "data").string();
+  data += '/';
+  std::string::size_type p = 0;
+  while ((p = text.find("\"data/", p)) != std::string::npos) {
+    text.replace(p, 6, data);
+    p += data.size();
+  }
+  return dir.write(name, text);
+}
+
+/// The launcher example with the kick's start value replaced.
+fs::path launcher_from(const test_support::ScratchDirectory& dir, double start) {
+  std::string text = io::read_text_file(kExamples / "orbital_launcher_target.toml");
+  const std::string key = "start = 84.0 }";
+  const std::size_t at = text.find(key);
+  EXPECT_NE(at, std::string::npos);
+  char number[32];
+  std::snprintf(number, sizeof number, "start = %.4f }", start);
+  text.replace(at, key.size(), number);
+  return write_example(dir, "launcher_" + std::to_string(start) + ".toml", text);
+}
+
+}  // namespace
+
+// Ten starts spread over the bounds [83.6, 84.5] deg of the kick's end: each must meet both
+// goals, and all ten solutions must agree. The apoapsis moves 1410 km per degree of kick at the
+// solution (measured: 6.9 km over 0.0049 deg), so two points that both meet the 500 m goal lie
+// within 2 × 500 m / 1410 km/deg = 7.1e-4 deg of each other: the bound on the parameters' spread.
+TEST(Targeting, LauncherConvergesFromTenStartsToOneSolution) {
+  const test_support::ScratchDirectory dir("targeting");
+  double lo = 1e9, hi = -1e9;
+  int flights_max = 0;
+  for (int k = 0; k < 10; ++k) {
+    const double start = 83.62 + 0.09 * k;  // 83.62 ... 84.43
+    const Document document(launcher_from(dir, start), Document::Parameters::targeting);
+    const MissionSolution s = solve_mission(document, false);
+    const Solution& r = s.solution;
+    std::printf(
+        "start %.2f deg: %s, %d iterations, %d flights, kick %.6f deg, residuals "
+        "periapsis %.1f m, apoapsis %.1f m\n",
+        start, r.stop_reason.c_str(), r.iterations, r.evaluations, r.parameters[0], r.residuals[0],
+        r.residuals[1]);
+    EXPECT_TRUE(r.converged) << "from " << start;
+    EXPECT_LE(std::abs(r.residuals[0]), 500.0);
+    EXPECT_LE(std::abs(r.residuals[1]), 500.0);
+    lo = std::min(lo, r.parameters[0]);
+    hi = std::max(hi, r.parameters[0]);
+    flights_max = std::max(flights_max, r.evaluations);
+  }
+  std::printf("ten starts: kick in [%.6f, %.6f] deg (spread %.2e deg), at most %d flights\n", lo,
+              hi, hi - lo, flights_max);
+  EXPECT_LE(hi - lo, 7.1e-4);
+  // The performance criterion of the issue: at most 100 flights' time.
+  EXPECT_LE(flights_max, 100);
+}
+
+// The solved flight (a 250 x 500 km orbit), flown again from solved.toml at the file's own
+// tolerance (1e-7, where the trials flew at 1e-10), still meets the goals: the difference is the
+// integration error, some metres in the apsis heights, against 500 m.
+TEST(Targeting, SolvedTomlKeepsTheFileAndFliesToTheGoals) {
+  const test_support::ScratchDirectory dir("targeting");
+  const Document document(kExamples / "orbital_launcher_target.toml",
+                          Document::Parameters::targeting);
+  const MissionSolution s = solve_mission(document, false);
+  ASSERT_TRUE(s.solution.converged);
+  const fs::path solved = dir.path() / "solved_as_written.toml";
+  write_solved_toml(solved, document, s.solution.parameters);
+  const std::string before = io::read_text_file(document.file());
+  const std::string after = io::read_text_file(solved);
+  // Only the kick's number changed: the same lines, comments included, but one.
+  int changed = 0, lines = 0;
+  std::size_t a = 0, b = 0;
+  while (a < before.size() && b < after.size()) {
+    const std::size_t ea = before.find('\n', a), eb = after.find('\n', b);
+    const std::string la = before.substr(a, ea - a), lb = after.substr(b, eb - b);
+    ++lines;
+    if (la != lb) {
+      ++changed;
+      EXPECT_NE(la.find("83.5"), std::string::npos) << la;
+      EXPECT_EQ(lb.find("83.5]"), std::string::npos) << lb;
+      EXPECT_NE(lb.find("# the kick's end: solved below"), std::string::npos) << lb;
+    }
+    a = ea + 1;
+    b = eb + 1;
+  }
+  EXPECT_EQ(changed, 1);
+  EXPECT_GT(lines, 100);
+  // The solution reads back, from its own text, as the solved mission.
+  const MissionSettings m = io::read_mission(write_example(dir, "solved.toml", after));
+  const FlightResult r = simulate(m);
+  ASSERT_TRUE(r.summary.orbit.has_value());
+  EXPECT_NEAR(r.summary.orbit_periapsis_height_m, 250e3, 500.0);
+  EXPECT_NEAR(r.summary.orbit_apoapsis_height_m, 500e3, 500.0);
+}
+
+// The positions are toml++'s (line, and column in code points): a line with a two-byte character
+// before the number, an array element, a number with '_' and one with an exponent.
+TEST(Targeting, FillInReplacesOnlyTheNumberTokens) {
+  const std::string text =
+      "# élévation 1.0\n"
+      "x = 1_000.5  # one thousand\n"
+      "\"é\" = [[1.0, 2.0], [3.0, 4e+2]]\n";
+  const toml::table document = toml::parse(text);
+  Parameter p1, p2;
+  const auto at = [](const toml::node& n) {
+    return FilePosition{static_cast<int>(n.source().begin.line),
+                        static_cast<int>(n.source().begin.column)};
+  };
+  p1.value = at(*document.get("x"));
+  p2.value = at(*document.get("é")->as_array()->get(1)->as_array()->get(1));
+  EXPECT_EQ(p2.value.line, 3);
+  EXPECT_EQ(fill_in(text, {p1, p2}, {1234.25, 7.0}),
+            "# élévation 1.0\n"
+            "x = 1234.25  # one thousand\n"
+            "\"é\" = [[1.0, 2.0], [3.0, 7.0]]\n");
+}
+
+// A goal that the flight does not report (an orbit of a sounding rocket that falls back) is bad
+// input, at the goal's key, found by the start point's flight before anything is written.
+TEST(Targeting, AGoalTheFlightDoesNotReportIsAnInputError) {
+  const test_support::ScratchDirectory dir("targeting");
+  std::string text = io::read_text_file(kExamples / "calisto_target.toml");
+  const std::string goals = "[targeting.goals]\n";
+  const std::size_t at = text.find(goals);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + goals.size(),
+              "\"orbit.apoapsis_height_m\" = { value = 1e5, tolerance = 1.0 }\n");
+  const fs::path file = write_example(dir, "calisto_orbit.toml", text);
+  const Document document(file, Document::Parameters::targeting);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n')) + 1;
+  try {
+    (void)solve_mission(document, false);
+    FAIL() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.line(), line);
+    EXPECT_EQ(e.column(), 1);
+    EXPECT_NE(e.message().find("reports no orbit.apoapsis_height_m"), std::string::npos)
+        << e.what();
+  }
+}
