@@ -22,18 +22,6 @@ namespace {
   throw io::InputError(document.file(), at.line, at.column, message);
 }
 
-/// The mission a trial flies: every integration tolerance at most the targeting one, no time
-/// history kept.
-MissionSettings trial_mission(MissionSettings m, double tolerance) {
-  IntegratorSettings& i = m.integrator;
-  i.relative_tolerance = std::min(i.relative_tolerance, tolerance);
-  i.absolute_tolerance = std::min(i.absolute_tolerance, tolerance);
-  i.parachute_relative_tolerance = std::min(i.parachute_relative_tolerance, tolerance);
-  i.parachute_absolute_tolerance = std::min(i.parachute_absolute_tolerance, tolerance);
-  m.output.record_trajectory = false;
-  return m;
-}
-
 const char* objective_name(ObjectiveKind k) {
   switch (k) {
     case ObjectiveKind::none:
@@ -53,6 +41,16 @@ const char* objective_name(ObjectiveKind k) {
 }
 
 }  // namespace
+
+MissionSettings trial_mission(MissionSettings m, double tolerance) {
+  IntegratorSettings& i = m.integrator;
+  i.relative_tolerance = std::min(i.relative_tolerance, tolerance);
+  i.absolute_tolerance = std::min(i.absolute_tolerance, tolerance);
+  i.parachute_relative_tolerance = std::min(i.parachute_relative_tolerance, tolerance);
+  i.parachute_absolute_tolerance = std::min(i.parachute_absolute_tolerance, tolerance);
+  m.output.record_trajectory = false;
+  return m;
+}
 
 std::optional<double> quantity_of(Quantity q, const MissionSettings& mission,
                                   const FlightResult& result) {

@@ -394,8 +394,10 @@ Solution solve(const Problem& problem, const std::function<void(const Progress&)
   if (!problem.optimize) {
     out.converged = met;
   } else {
-    const bool stopped_well = result == NLOPT_SUCCESS || result == NLOPT_FTOL_REACHED ||
-                              result == NLOPT_XTOL_REACHED || result == NLOPT_ROUNDOFF_LIMITED;
+    // NOTE: not on the step tolerance: it is set far below any step the differences can
+    // resolve, so reaching it means SLSQP's line search stalled, not that it found an optimum
+    // (measured on the launcher's kick and coast: a stall 4.6 kg short of a better feasible point).
+    const bool stopped_well = result == NLOPT_SUCCESS || result == NLOPT_FTOL_REACHED;
     out.converged = met && stopped_well && !std::isnan(out.objective);
   }
   return out;

@@ -170,3 +170,54 @@ TEST(Targeting, AGoalTheFlightDoesNotReportIsAnInputError) {
         << e.what();
   }
 }
+
+namespace {
+
+/// calisto_target.toml with its [targeting] table replaced by `table`.
+fs::path calisto_with(const test_support::ScratchDirectory& dir, const std::string& name,
+                      const std::string& table) {
+  std::string text = io::read_text_file(kExamples / "calisto_target.toml");
+  text.erase(text.find("[targeting]"));
+  return write_example(dir, name, text + table);
+}
+
+}  // namespace
+
+// `ascent optimize` on a flight: Calisto's range (impact downrange) maximized over the rail's
+// elevation with its apogee at least 2500 m above the pad. The range grows as the rail tilts
+// further from the vertical over [60, 89.5] deg, so the apogee constraint is active at the
+// optimum: the same elevation as targeting the apogee to exactly 2500 m. The optimizer's
+// constraint residual is printed and tested; the two elevations agree within the step that
+// 2 × 1 m of apogee makes (the apogee moves about 60 m per degree there, measured: 1/30 deg).
+TEST(Optimization, ActiveApogeeConstraintMeetsTheTargetedElevation) {
+  const test_support::ScratchDirectory dir("optimization");
+  const std::string parameter =
+      "[targeting.parameters]\n"
+      "\"launch.rail_elevation_deg\" = { min = 60.0, max = 89.5, start = 85.0 }\n\n";
+  const Document optimize(calisto_with(dir, "optimize.toml",
+                                       "[targeting]\nrelative_tolerance = 1e-9\nobjective = "
+                                       "\"maximize_range\"\n\n" +
+                                           parameter +
+                                           "[targeting.goals]\n\"apogee.height_above_launch_m\" "
+                                           "= { min = 2500.0, tolerance = 1.0 }\n"),
+                          Document::Parameters::targeting);
+  const MissionSolution o = solve_mission(optimize, true);
+  std::printf(
+      "optimize: %s, %d iterations, %d flights, elevation %.6f deg, range %.3f m, "
+      "constraint residual (apogee - 2500 m, clipped at 0 when met) %.4f m\n",
+      o.solution.stop_reason.c_str(), o.solution.iterations, o.solution.evaluations,
+      o.solution.parameters[0], o.solution.objective, o.solution.residuals[0]);
+  EXPECT_TRUE(o.solution.converged) << o.solution.stop_reason;
+  EXPECT_LE(std::abs(o.solution.residuals[0]), 1.0);
+  EXPECT_LT(o.solution.parameters[0], 85.0);  // tilted: a longer range than the start's
+
+  const Document target(calisto_with(dir, "target.toml",
+                                     "[targeting]\nrelative_tolerance = 1e-9\n\n" + parameter +
+                                         "[targeting.goals]\n\"apogee.height_above_launch_m\" "
+                                         "= { value = 2500.0, tolerance = 1.0 }\n"),
+                        Document::Parameters::targeting);
+  const MissionSolution t = solve_mission(target, false);
+  ASSERT_TRUE(t.solution.converged);
+  std::printf("target: elevation %.6f deg\n", t.solution.parameters[0]);
+  EXPECT_NEAR(o.solution.parameters[0], t.solution.parameters[0], 1.0 / 30.0);
+}

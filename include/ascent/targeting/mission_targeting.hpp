@@ -30,6 +30,10 @@ std::optional<double> objective_of(const TargetingSettings& settings,
                                    const std::vector<double>& parameters,
                                    const MissionSettings& mission, const FlightResult& result);
 
+/// The mission a trial flies: every integration tolerance (relative, absolute, under the
+/// parachutes too) at most `tolerance`, no time history kept.
+MissionSettings trial_mission(MissionSettings mission, double tolerance);
+
 struct MissionSolution {
   Problem problem;                  ///< as solved (the model is the document's flights)
   Solution solution;                ///< the best point and every trial
