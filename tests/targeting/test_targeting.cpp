@@ -221,3 +221,22 @@ TEST(Optimization, ActiveApogeeConstraintMeetsTheTargetedElevation) {
   std::printf("target: elevation %.6f deg\n", t.solution.parameters[0]);
   EXPECT_NEAR(o.solution.parameters[0], t.solution.parameters[0], 1.0 / 30.0);
 }
+
+// The masses the goals and objectives read, on orbital_launcher.toml: the final mass is the
+// insertion's (the last event), and the propellant used is both S50 loads (2 × 12 000 kg) and the
+// third stage's 900 kg less what is left at cut-off, the final mass less the 410 kg of the third
+// stage's dry masses and payload (the fairing's 120 kg, jettisoned, is not propellant). Equal to
+// rounding: sums of a few masses of order 1e4 kg (1e-9 kg).
+TEST(Targeting, FinalMassAndPropellantUsed) {
+  const MissionSettings m = io::read_mission(kExamples / "orbital_launcher.toml");
+  const FlightResult r = simulate(m);
+  const std::optional<double> final_mass = quantity_of(Quantity::final_mass_kg, m, r);
+  const std::optional<double> used = quantity_of(Quantity::propellant_used_kg, m, r);
+  ASSERT_TRUE(final_mass && used);
+  EXPECT_DOUBLE_EQ(*final_mass, r.events.back().state.mass_kg);
+  EXPECT_NEAR(*used, 24000.0 + 900.0 - (*final_mass - 410.0), 1e-9);
+  EXPECT_FALSE(quantity_of(Quantity::impact_downrange_m, m, r).has_value());
+  TargetingSettings settings;
+  settings.objective = ObjectiveKind::minimize_propellant_used;
+  EXPECT_EQ(objective_of(settings, {}, m, r), used);
+}
