@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -291,9 +292,10 @@ std::vector<std::string> missed_goals(const std::vector<Goal>& goals,
     const char* relation = g.kind == GoalKind::equal      ? " = "
                            : g.kind == GoalKind::at_least ? " >= "
                                                           : " <= ";
-    line += ": " + io::format_number(g.value + r) + " against" + relation +
-            io::format_number(g.value) + " ± " + io::format_number(g.tolerance) + ", off by " +
-            io::format_number(r);
+    char text[160];
+    std::snprintf(text, sizeof text, " %.10g, goal%s%.10g ± %.6g: off by %.6g", g.value + r,
+                  relation, g.value, g.tolerance, r);
+    line += text;
     out.push_back(line);
   }
   return out;

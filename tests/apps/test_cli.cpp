@@ -52,6 +52,18 @@ fs::path scratch(const std::string& name) {
   return p;
 }
 
+/// An example's text with its data files named by absolute paths, for a copy elsewhere.
+std::string with_examples_data(std::string text) {
+  // NOTE: appended piece by piece: operator+ chains trip GCC 12's false -Wrestrict.
+  std::string absolute = "\"";
+  absolute += ASCENT_EXAMPLES_DIR;
+  absolute += "/data/";
+  const std::string data = "\"data/";
+  for (std::size_t p = 0; (p = text.find(data, p)) != std::string::npos; p += absolute.size())
+    text.replace(p, data.size(), absolute);
+  return text;
+}
+
 }  // namespace
 
 TEST(Cli, VersionAndHelp) {
@@ -196,18 +208,12 @@ TEST(Cli, TargetOutOfReachExitsWithStatus3AndNamesTheGoalMissed) {
   const std::string goal = "value = 500000.0";
   ASSERT_NE(text.find(goal), std::string::npos);
   text.replace(text.find(goal), goal.size(), "value = 300000.0");
-  // NOTE: appended piece by piece: operator+ chains trip GCC 12's false -Wrestrict.
-  std::string absolute = "\"";
-  absolute += ASCENT_EXAMPLES_DIR;
-  absolute += "/data/";
-  const std::string data = "\"data/";
-  for (std::size_t p = 0; (p = text.find(data, p)) != std::string::npos; p += absolute.size())
-    text.replace(p, data.size(), absolute);
-  std::ofstream(work / "low.toml") << text;
+  std::ofstream(work / "low.toml") << with_examples_data(text);
   const Outcome r = run_cli("target low.toml --out out", work);
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.err.find("ascent: error: targeting did not converge"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("goal missed: orbit.apoapsis_height_m: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("goal missed: orbit.apoapsis_height_m "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", goal = 300000 ± 500: off by "), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("goal missed: orbit.periapsis_height_m"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(work / "out" / "solved.toml"));
   EXPECT_TRUE(fs::exists(work / "out" / "summary.json"));
@@ -225,6 +231,21 @@ TEST(Cli, TargetingBadInputExitsWithStatus2AndWritesNothing) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(work / "out"));
+
+  // A goal the start point's flight does not report: Calisto has no orbit.
+  const fs::path work2 = scratch("target_goal_not_reported");
+  fs::create_directories(work2);
+  std::string text = slurp(fs::path(ASCENT_EXAMPLES_DIR) / "calisto_target.toml");
+  text.replace(text.find("\"impact.latitude_deg\""), std::string("\"impact.latitude_deg\"").size(),
+               "\"orbit.inclination_deg\"");
+  std::ofstream(work2 / "no_orbit.toml") << with_examples_data(text);
+  const Outcome g = run_cli("target no_orbit.toml --out out", work2);
+  EXPECT_EQ(g.status, 2);
+  EXPECT_NE(g.err.find("no_orbit.toml:"), std::string::npos) << g.err;
+  EXPECT_NE(g.err.find(": error: the flight at the start point reports no orbit.inclination_deg"),
+            std::string::npos)
+      << g.err;
+  EXPECT_FALSE(fs::exists(work2 / "out"));
 }
 
 TEST(Cli, CheckRunsTheVerificationSuite) {

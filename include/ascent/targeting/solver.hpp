@@ -80,8 +80,8 @@ struct Solution {
   std::string stop_reason;    ///< NLopt's result, in words
 };
 
-/// The goals that a point misses, one line each ("orbit.apoapsis_height_m: 312000 against 300000
-/// ± 500, off by 12000"); empty when every goal is met.
+/// The goals that a point misses, one line each ("orbit.apoapsis_height_m 375133.2, goal =
+/// 300000 ± 500: off by 75133.2"); empty when every goal is met.
 std::vector<std::string> missed_goals(const std::vector<Goal>& goals,
                                       const std::vector<double>& residuals);
 
