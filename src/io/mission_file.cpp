@@ -1770,6 +1770,8 @@ targeting::TargetingSettings read_targeting(const Source& source, Table& t) {
   out.relative_tolerance =
       t.number_or("relative_tolerance", out.relative_tolerance, closed(1e-14, 1e-3));
   out.max_iterations = t.integer_or("max_iterations", out.max_iterations, 1, 10000);
+  out.central_differences =
+      t.choice<bool>("differences", {{"forward", false}, {"central", true}}, "forward").first;
   if (t.has("objective")) {
     out.objective_at = position_of(t.value_at("objective"));
     using targeting::ObjectiveKind;
@@ -1908,8 +1910,9 @@ MissionSettings read_document(const Source& source, const toml::table& document,
   }
   // NOTE: a trial's read (none wanted) leaves the table alone, as a Monte Carlo sample's does.
   if (targeting != nullptr) {
-    if (std::optional<Table> t = root.table("targeting", {"parameters", "goals", "objective",
-                                                          "relative_tolerance", "max_iterations"}))
+    if (std::optional<Table> t =
+            root.table("targeting", {"parameters", "goals", "objective", "relative_tolerance",
+                                     "max_iterations", "differences"}))
       *targeting = read_targeting(source, *t);
   } else {
     (void)root.get("targeting");

@@ -153,6 +153,7 @@ MissionSolution solve_mission(const io::MissionDocument& document, bool optimize
   problem.maximize = settings.objective != ObjectiveKind::minimize_propellant_used;
   problem.noise = settings.relative_tolerance;
   problem.max_iterations = settings.max_iterations;
+  problem.central_differences = settings.central_differences;
   auto workspace = std::make_shared<io::MissionDocument::Workspace>(document);
   problem.evaluate = [&document, &settings, workspace,
                       optimize](const std::vector<double>& values) {

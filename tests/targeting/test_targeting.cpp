@@ -240,3 +240,23 @@ TEST(Targeting, FinalMassAndPropellantUsed) {
   settings.objective = ObjectiveKind::minimize_propellant_used;
   EXPECT_EQ(objective_of(settings, {}, m, r), used);
 }
+
+// `differences = "central"`: the same solution (within the ten starts' bound, 7.1e-4 deg), for
+// one more flight per iteration (measured: 8 iterations either way, 20 flights against 15).
+TEST(Targeting, CentralDifferencesFindTheSameKick) {
+  const test_support::ScratchDirectory dir("targeting");
+  std::string text = io::read_text_file(kExamples / "orbital_launcher_target.toml");
+  const std::string table = "[targeting]\n";
+  text.insert(text.find(table) + table.size(), "differences = \"central\"\n");
+  const Document central(write_example(dir, "central.toml", text), Document::Parameters::targeting);
+  ASSERT_TRUE(central.targeting()->central_differences);
+  const MissionSolution c = solve_mission(central, false);
+  const MissionSolution f = solve_mission(
+      Document(kExamples / "orbital_launcher_target.toml", Document::Parameters::targeting), false);
+  std::printf("central: %d iterations, %d flights; forward: %d iterations, %d flights\n",
+              c.solution.iterations, c.solution.evaluations, f.solution.iterations,
+              f.solution.evaluations);
+  EXPECT_TRUE(c.solution.converged);
+  EXPECT_NEAR(c.solution.parameters[0], f.solution.parameters[0], 7.1e-4);
+  EXPECT_GT(c.solution.evaluations, f.solution.evaluations);
+}

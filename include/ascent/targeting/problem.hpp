@@ -87,6 +87,8 @@ struct TargetingSettings {
   /// single run's so that the finite differences see the parameters, not the integration noise.
   double relative_tolerance = 1e-10;
   int max_iterations = 60;  ///< solver iterations (each costs 1 + parameters flights)
+  /// Central differences (2 flights a parameter, step ε^(1/3)) instead of forward ones (√ε).
+  bool central_differences = false;
 };
 
 }  // namespace ascent::targeting
