@@ -260,3 +260,23 @@ TEST(Targeting, CentralDifferencesFindTheSameKick) {
   EXPECT_NEAR(c.solution.parameters[0], f.solution.parameters[0], 7.1e-4);
   EXPECT_GT(c.solution.evaluations, f.solution.evaluations);
 }
+
+// An optimum on a bound: Calisto's apogee is highest with the rail nearest the vertical, so over
+// [80, 89.5] deg the optimizer must end on 89.5 (to its step tolerance, 1e-9 of the range) with
+// no goal to meet, and its apogee must be the highest of every trial flown.
+TEST(Optimization, MaximumApogeeOnTheUpperBound) {
+  const test_support::ScratchDirectory dir("optimization");
+  const Document document(
+      calisto_with(dir, "apogee.toml",
+                   "[targeting]\nrelative_tolerance = 1e-9\nobjective = "
+                   "\"maximize_apogee_height\"\n\n[targeting.parameters]\n"
+                   "\"launch.rail_elevation_deg\" = { min = 80.0, max = 89.5, start = 85.0 }\n"),
+      Document::Parameters::targeting);
+  const MissionSolution s = solve_mission(document, true);
+  std::printf("maximum apogee: %s, %d iterations, %d flights, elevation %.9f deg, %.3f m\n",
+              s.solution.stop_reason.c_str(), s.solution.iterations, s.solution.evaluations,
+              s.solution.parameters[0], s.solution.objective);
+  EXPECT_TRUE(s.solution.converged) << s.solution.stop_reason;
+  EXPECT_NEAR(s.solution.parameters[0], 89.5, 9.5e-9);
+  for (const Trial& t : s.solution.trials) EXPECT_LE(t.objective, s.solution.objective);
+}
