@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the benchmarks (Release, build-bench/) and measures every figure of the README's
-# performance table: the Google Benchmark suite, the accuracy-for-cost study, the whole
+# performance table: the Google Benchmark suite (targeting's cost in flights included), the
+# accuracy-for-cost study, targeting's difference-step study, the whole
 # `ascent run` with hyperfine, and Monte Carlo studies from the command line.
 # Run scripts/setup.sh first (it installs libbenchmark-dev and hyperfine).
 set -euo pipefail
@@ -23,6 +24,8 @@ build-bench/bench/ascent_bench --benchmark_filter='rhs_cartesian|calisto_flight$
   --benchmark_report_aggregates_only=true | grep -E '_median|_cv'
 echo "== accuracy for cost (docs/performance.md)"
 build-bench/bench/ascent_study_accuracy
+echo "== targeting's finite-difference step against the trials' tolerance (docs/guidance.md)"
+build-bench/bench/ascent_study_targeting
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 echo "== the whole command, with every output"
