@@ -396,8 +396,8 @@ void check_orbital_launcher(const Flight& f) {
 
 void check_orbital_launcher_guided(const Flight& f) {
   // Powered Explicit Guidance to a 300 km circular orbit at 2.5°: the bound is 1 km in
-  // each apsis height; guidance cuts off at its own predicted time, 1 s cycles, holding its
-  // command the last 4 s (measured: 299.95 x 300.06 km, i = 2.500°).
+  // each apsis height; guidance cuts off at its own predicted time, 4 s cycles, holding its
+  // command the last 4 s (measured: 299.913 x 300.087 km, i = 2.500°).
   const Summary& s = f.result.summary;
   EXPECT_EQ(s.termination, "orbit insertion");
   ASSERT_TRUE(s.orbit.has_value());
