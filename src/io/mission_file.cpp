@@ -1162,6 +1162,7 @@ PropulsionUnitSettings read_motor(Table& t, std::size_t index) {
     u.model = e;
   }
   u.name = t.string_or("name", u.name);
+  u.count = t.integer_or("count", 1, 1, 1000);
   // The unit's own checks (a zero total impulse, an engine that never burns out, …).
   guarded(t.source(), check_at, [&] { (void)PropulsionUnit(u); });
   t.finish("type", type_name_);
@@ -1290,8 +1291,8 @@ StageSettings read_stage(Table& t, std::size_t index) {
   std::vector<Table> motors =
       t.tables("motors", {"type", "name", "ignition_delay_s", "jettison_at_burnout", "thrust_file",
                           "propellant_mass_kg", "dry_mass_kg", "thrust_scale", "burn_time_scale",
-                          "vacuum_thrust_N", "vacuum_isp_s", "nozzle_exit_area_m2", "throttle",
-                          "throttle_file", "cutoff_time_s"});
+                          "count", "vacuum_thrust_N", "vacuum_isp_s", "nozzle_exit_area_m2",
+                          "throttle", "throttle_file", "cutoff_time_s"});
   for (std::size_t i = 0; i < motors.size(); ++i) s.units.push_back(read_motor(motors[i], i));
   // NOTE: the stage's triggers and finish() come once every stage is read (read_vehicle): a
   // trigger may name a unit or stage of any of them.
@@ -1358,7 +1359,7 @@ void check_final_mass(const VehicleSettings& v) {
   double mass = v.payload_mass_kg + last.structure_mass_kg;
   for (const PropulsionUnitSettings& u : last.units)
     if (!u.jettison_at_burnout)
-      mass += std::visit([](const auto& model) { return model.dry_mass_kg; }, u.model);
+      mass += u.count * std::visit([](const auto& model) { return model.dry_mass_kg; }, u.model);
   if (!(mass > 0.0))
     throw DomainError("the vehicle's mass after its last burnout would be " + three_digits(mass) +
                       " kg (payload, the last stage's structure and its motors' dry mass): it "
@@ -2085,10 +2086,9 @@ targeting::TargetingSettings read_targeting(const Source& source, Table& t) {
 MissionSettings read_document(const Source& source, const toml::table& document,
                               std::vector<Dispersion>* dispersions,
                               std::optional<targeting::TargetingSettings>* targeting) {
-  std::vector<std::string_view> keys{"mission",     "planet",   "atmosphere", "wind",
-                                     "launch",      "start",    "vehicle",    "steering",
-                                     "guidance",    "integration", "end",     "output",
-                                     "targeting"};
+  std::vector<std::string_view> keys{"mission", "planet",  "atmosphere", "wind",     "launch",
+                                     "start",   "vehicle", "steering",   "guidance", "integration",
+                                     "end",     "output",  "targeting"};
   // [dispersions] is known only when it is a table of dispersions: each entry a table, or keyed by
   // a parameter path (holding a '.'). Anything else stays an unknown table, as before the table
   // existed.

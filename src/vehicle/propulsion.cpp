@@ -61,10 +61,12 @@ PropulsionUnit::PropulsionUnit(const PropulsionUnitSettings& s)
       jettison_at_burnout_(s.jettison_at_burnout) {
   require(std::isfinite(s.ignition_delay_s) && s.ignition_delay_s >= 0.0, name_,
           "ignition delay must be >= 0 s");
+  require(s.count >= 1, name_, "count must be >= 1");
+  const double n = s.count;
   if (const auto* m = std::get_if<SolidMotorSettings>(&s.model)) {
     solid_ = true;
-    propellant_mass_ = m->propellant_mass_kg;
-    dry_mass_ = m->dry_mass_kg;
+    propellant_mass_ = n * m->propellant_mass_kg;
+    dry_mass_ = n * m->dry_mass_kg;
     require(!m->thrust_curve_N.empty(), name_, "thrust curve is empty");
     for (double f : m->thrust_curve_N.y()) require(f >= 0.0, name_, "thrust must be >= 0 N");
     require(std::isfinite(propellant_mass_) && propellant_mass_ > 0.0, name_,
@@ -75,7 +77,7 @@ PropulsionUnit::PropulsionUnit(const PropulsionUnitSettings& s)
     require(std::isfinite(m->burn_time_scale) && m->burn_time_scale > 0.0, name_,
             "burn-time scale must be > 0");
     profile_ = IntegratedProfile(m->thrust_curve_N);
-    thrust_scale_ = m->thrust_scale;
+    thrust_scale_ = n * m->thrust_scale;
     time_scale_ = m->burn_time_scale;
     burn_time_ = time_scale_ * m->thrust_curve_N.x_back();
     require(burn_time_ > 0.0, name_, "burn time must be > 0 s");
@@ -88,8 +90,8 @@ PropulsionUnit::PropulsionUnit(const PropulsionUnitSettings& s)
   } else {
     const auto& e = std::get<LiquidEngineSettings>(s.model);
     solid_ = false;
-    propellant_mass_ = e.propellant_mass_kg;
-    dry_mass_ = e.dry_mass_kg;
+    propellant_mass_ = n * e.propellant_mass_kg;
+    dry_mass_ = n * e.dry_mass_kg;
     require(std::isfinite(e.vacuum_thrust_N) && e.vacuum_thrust_N > 0.0, name_,
             "vacuum thrust must be > 0 N");
     require(std::isfinite(e.vacuum_isp_s) && e.vacuum_isp_s > 0.0, name_,
@@ -104,9 +106,9 @@ PropulsionUnit::PropulsionUnit(const PropulsionUnitSettings& s)
     for (double eta : throttle.y())
       require(eta >= 0.0 && eta <= 1.0, name_, "throttle must be within [0, 1]");
     profile_ = IntegratedProfile(throttle);
-    vacuum_thrust_ = e.vacuum_thrust_N;
-    max_mass_flow_ = e.vacuum_thrust_N / (kStandardGravity * e.vacuum_isp_s);
-    exit_area_ = e.nozzle_exit_area_m2;
+    vacuum_thrust_ = n * e.vacuum_thrust_N;
+    max_mass_flow_ = vacuum_thrust_ / (kStandardGravity * e.vacuum_isp_s);
+    exit_area_ = n * e.nozzle_exit_area_m2;
     const double depletion = profile_.time_of_integral(propellant_mass_ / max_mass_flow_);
     burn_time_ = std::min(depletion, e.cutoff_time_s);
     require(std::isfinite(burn_time_), name_,

@@ -7,8 +7,9 @@ double VehicleSettings::launch_mass() const {
   for (const auto& stage : stages) {
     m += stage.structure_mass_kg;
     for (const auto& u : stage.units) {
-      std::visit([&](const auto& model) { m += model.dry_mass_kg + model.propellant_mass_kg; },
-                 u.model);
+      std::visit(
+          [&](const auto& model) { m += u.count * (model.dry_mass_kg + model.propellant_mass_kg); },
+          u.model);
     }
   }
   return m;

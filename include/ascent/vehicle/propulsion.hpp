@@ -48,6 +48,9 @@ struct PropulsionUnitSettings {
   std::variant<SolidMotorSettings, LiquidEngineSettings> model;
   double ignition_delay_s = 0.0;     ///< after its stage's ignition
   bool jettison_at_burnout = false;  ///< strap-on boosters drop their dry mass at burnout
+  /// Identical units burning together as one (nine strap-on boosters): thrust, mass flow, nozzle
+  /// area and masses are count times one unit's; burnout and jettison are one event each.
+  int count = 1;
 };
 
 /// A piecewise-linear profile y(τ) with its running integral ∫₀^τ y, both in closed form.

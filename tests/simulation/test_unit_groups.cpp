@@ -1,0 +1,106 @@
+// `count = N` on a propulsion unit (vehicle/propulsion.hpp): N identical units written once fly as
+// N units written out, with one burnout and one jettison for the group. Reference: the same
+// vehicle with the units written out one by one; the forces are sums of equal terms, so the
+// trajectories agree to rounding (1e-9 relative in position and speed over the burn and the coast,
+// a margin of ten over the differences measured).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "../support/scratch_directory.hpp"
+#include "ascent/io/input_error.hpp"
+#include "ascent/io/mission_file.hpp"
+#include "ascent/simulation/simulation.hpp"
+
+namespace {
+
+using namespace ascent;
+
+std::string booster(const std::string& name, const std::string& count) {
+  return "[[vehicle.stages.motors]]\ntype = \"liquid\"\nname = \"" + name + "\"\n" + count +
+         "vacuum_thrust_N = 4000.0\nvacuum_isp_s = 260.0\npropellant_mass_kg = 30.0\n"
+         "dry_mass_kg = 5.0\njettison_at_burnout = true\n";
+}
+
+std::string mission(const std::string& boosters) {
+  return R"(
+[planet]
+model = "flat_earth"
+gravitation = "uniform"
+[atmosphere]
+model = "us76"
+[launch]
+latitude_deg = 0.0
+longitude_deg = 0.0
+height_m = 0.0
+rail_length_m = 3.0
+rail_elevation_deg = 88.0
+[vehicle]
+[[vehicle.stages]]
+name = "core"
+structure_mass_kg = 40.0
+[vehicle.stages.aerodynamics]
+diameter_m = 0.3
+cd = 0.4
+[[vehicle.stages.motors]]
+type = "liquid"
+name = "core engine"
+vacuum_thrust_N = 3000.0
+vacuum_isp_s = 280.0
+propellant_mass_kg = 60.0
+)" + boosters +
+         R"(
+[integration]
+relative_tolerance = 1e-11
+absolute_tolerance = 1e-11
+[end]
+max_time_s = 40.0
+[output]
+interval_s = 0.0
+)";
+}
+
+class UnitGroups : public ::testing::Test {
+ protected:
+  FlightResult fly(const std::string& text, const std::string& name) {
+    return simulate(io::read_mission(scratch_.write(name, text)));
+  }
+  test_support::ScratchDirectory scratch_{"groups"};
+};
+
+TEST_F(UnitGroups, ThreeBoostersAsOneEntryFlyAsThreeWrittenOut) {
+  const FlightResult group = fly(mission(booster("booster", "count = 3\n")), "group.toml");
+  const FlightResult apart =
+      fly(mission(booster("b1", "") + booster("b2", "") + booster("b3", "")), "apart.toml");
+  const Sample& g = group.events.back().state;
+  const Sample& a = apart.events.back().state;
+  EXPECT_NEAR(g.time_s, a.time_s, 1e-12);
+  EXPECT_NEAR(g.height_m, a.height_m, 1e-9 * a.height_m);
+  EXPECT_NEAR(g.speed_m_s, a.speed_m_s, 1e-9 * a.speed_m_s);
+  EXPECT_NEAR(g.mass_kg, a.mass_kg, 1e-9 * a.mass_kg);
+  // One burnout and one jettison for the group (three of each written out), with its masses.
+  auto count = [](const FlightResult& r, EventKind k) {
+    int n = 0;
+    for (const EventRecord& e : r.events) n += e.kind == k;
+    return n;
+  };
+  EXPECT_EQ(count(group, EventKind::booster_jettison), 1);
+  EXPECT_EQ(count(apart, EventKind::booster_jettison), 3);
+  double dropped = 0.0;
+  for (const EventRecord& e : group.events)
+    if (e.kind == EventKind::booster_jettison) dropped = e.jettisoned_mass_kg;
+  EXPECT_NEAR(dropped, 3 * 5.0, 1e-9);  // the boosters burn out empty: their dry mass
+}
+
+TEST_F(UnitGroups, ACountOfZeroIsRefusedAtItsKey) {
+  try {
+    (void)io::read_mission(scratch_.write("bad.toml", mission(booster("b", "count = 0\n"))));
+    FAIL() << "count = 0 was accepted";
+  } catch (const io::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.toml:"), std::string::npos) << what;
+    EXPECT_NE(what.find("'count' must be in [1, 1000], found 0"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
