@@ -160,9 +160,13 @@ ForceSample FlightModel::forces(double t, const Vec3& r, const Vec3& v_rel) cons
       mission_.vehicle.stages[static_cast<std::size_t>(mode.stage)].aerodynamics;
   if (q > 0.0 && airspeed > 0.0) {
     const double qS = q * aero.reference_area_m2;
-    drag = qS * aero.drag_coefficient(mach, mode.power_on) + q * mode.parachute_cd_area_m2;
-    lift = qS * aero.lift_coefficient(mach);
-    side = qS * aero.side_force_coefficient(mach);
+    if (mode.body_aerodynamics) {
+      drag = qS * aero.drag_coefficient(mach, mode.power_on) + q * mode.parachute_cd_area_m2;
+      lift = qS * aero.lift_coefficient(mach);
+      side = qS * aero.side_force_coefficient(mach);
+    } else {
+      drag = q * mode.parachute_cd_area_m2;  // under a canopy that takes the body's drag away
+    }
     const Vec3& x = x_air;
     if (lift == 0.0 && side == 0.0) {
       force -= drag * x;  // NOTE: drag alone needs no lateral axes

@@ -1322,6 +1322,8 @@ ParachuteSettings read_parachute(Table& t, std::size_t index, const VehicleSetti
   p.name = t.string_or("name", "parachute " + std::to_string(index + 1));
   p.cd_area_m2 = t.required_number("cd_area_m2", kNonNegative);
   p.lag_s = t.number_or("lag_s", 0.0, kNonNegative);
+  p.replaces = t.string_or("replaces", "");
+  p.body_drag = t.boolean_or("body_drag", true);
   if (t.has("trigger")) {
     t.exclusive("deploy", "trigger");
     p.trigger = read_trigger(t, "trigger", v);
@@ -1457,10 +1459,27 @@ void read_vehicle(Table& root, MissionSettings& m) {
       }
     }
   }
-  std::vector<Table> chutes = t.tables(
-      "parachutes", {"name", "cd_area_m2", "deploy", "height_m", "time_s", "lag_s", "trigger"});
+  std::vector<Table> chutes =
+      t.tables("parachutes", {"name", "cd_area_m2", "deploy", "height_m", "time_s", "lag_s",
+                              "trigger", "replaces", "body_drag"});
   for (std::size_t i = 0; i < chutes.size(); ++i)
     v.parachutes.push_back(read_parachute(chutes[i], i, v));
+  // A canopy replaces another one of the vehicle's, named.
+  for (std::size_t i = 0; i < chutes.size(); ++i) {
+    const std::string& r = v.parachutes[i].replaces;
+    if (r.empty()) continue;
+    std::vector<std::string> others;
+    for (std::size_t j = 0; j < v.parachutes.size(); ++j)
+      if (j != i) others.push_back(v.parachutes[j].name);
+    if (std::find(others.begin(), others.end(), r) != others.end()) continue;
+    std::string message =
+        "'replaces' names no other parachute: " + in_double_quotes(r) + " (parachutes: ";
+    for (std::size_t k = 0; k < others.size(); ++k)
+      message += (k > 0 ? ", " : "") + in_double_quotes(others[k]);
+    if (const auto near = nearest(r, others))
+      message += "; did you mean " + in_double_quotes(*near) + "?";
+    chutes[i].fail_at("replaces", message + ")");
+  }
   guarded(root.source(), t.location(), [&] { v.validate(); });
   guarded(root.source(), stages.back().location(), [&] { check_final_mass(v); });
   if (m.launch) guarded(root.source(), stages.front().location(), [&] { check_lift_off(m); });

@@ -67,6 +67,7 @@ FlightSequencer::FlightSequencer(const MissionSettings& mission, FlightModel& mo
   }
   if (mission.end.trigger) actions_.push_back({ActionKind::end, 0, *mission.end.trigger});
   firing_.reserve(2 * actions_.size() + 4);
+  deployed_.assign(mission.vehicle.parachutes.size(), false);
 }
 
 void FlightSequencer::start(double t, const State& x, const Geodetic& launch_point) {
@@ -262,8 +263,16 @@ void FlightSequencer::run_timed(const TimedAction& e, double t, State& x) {
       separate(e.index, t, x);
       break;
     case Timed::parachute_deploy: {
-      const ParachuteSettings& p = mission_.vehicle.parachutes[static_cast<std::size_t>(e.index)];
+      const auto& chutes = mission_.vehicle.parachutes;
+      const ParachuteSettings& p = chutes[static_cast<std::size_t>(e.index)];
       mode.parachute_cd_area_m2 += p.cd_area_m2;
+      deployed_[static_cast<std::size_t>(e.index)] = true;
+      for (std::size_t j = 0; j < chutes.size(); ++j)
+        if (!p.replaces.empty() && chutes[j].name == p.replaces && deployed_[j]) {
+          mode.parachute_cd_area_m2 -= chutes[j].cd_area_m2;
+          deployed_[j] = false;  // released: its C_D S is counted once
+        }
+      if (!p.body_drag) mode.body_aerodynamics = false;
       note_jump_in_forces();
       parachute_opened_ = true;
       record(EventKind::parachute_deployed, p.name, t, x);

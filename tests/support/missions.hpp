@@ -49,10 +49,10 @@ inline MissionSettings calisto() {
   stage.aerodynamics.cd_power_off = drag_curve(examples_data("calisto_drag_curve.csv"));
   m.vehicle.name = "calisto";
   m.vehicle.stages.push_back(stage);
-  m.vehicle.parachutes.push_back({"drogue", 1.0, Trigger::on(TriggerKind::apogee), 1.5});
+  m.vehicle.parachutes.push_back({"drogue", 1.0, Trigger::on(TriggerKind::apogee), 1.5, "", true});
   m.vehicle.parachutes.push_back(
-      {"main", 10.0,
-       Trigger::when(TriggerKind::height_above_ground, 800.0, Crossing::down), 1.5});
+      {"main", 10.0, Trigger::when(TriggerKind::height_above_ground, 800.0, Crossing::down), 1.5,
+       "", true});
   return m;
 }
 

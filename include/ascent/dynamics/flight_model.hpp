@@ -51,6 +51,9 @@ struct FlightMode {
   bool lifted_off = true;
   bool fairing_attached = false;
   double parachute_cd_area_m2 = 0.0;
+  /// Whether the body's own aerodynamic forces act (false once a parachute with body_drag =
+  /// false is open).
+  bool body_aerodynamics = true;
   int steering_phase = 0;
   double steering_phase_start_s = 0.0;  ///< when the current phase began
   bool power_on = false;

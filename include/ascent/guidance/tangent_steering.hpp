@@ -84,6 +84,6 @@ struct LinearTangentState {
   double x_m = 0.0, y_m = 0.0, u_m_s = 0.0, v_m_s = 0.0;
 };
 LinearTangentState linear_tangent_state(double thrust_acceleration_m_s2, double gravity_m_s2,
-                               double tan_theta0, double rate_1_s, double t_s);
+                                        double tan_theta0, double rate_1_s, double t_s);
 
 }  // namespace ascent

@@ -14,8 +14,8 @@
 #include <memory>
 #include <vector>
 
-#include "ascent/simulation/flight_point.hpp"
 #include "ascent/mission/mission.hpp"
+#include "ascent/simulation/flight_point.hpp"
 
 namespace ascent {
 

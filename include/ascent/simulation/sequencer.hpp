@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "ascent/dynamics/flight_model.hpp"
-#include "ascent/simulation/flight_point.hpp"
 #include "ascent/mission/mission.hpp"
+#include "ascent/simulation/flight_point.hpp"
 #include "ascent/simulation/results.hpp"
 
 namespace ascent {
@@ -189,6 +189,7 @@ class FlightSequencer {
   std::vector<TimedAction> timed_;
   std::vector<TriggeredAction> actions_;
   std::vector<std::size_t> firing_;  ///< scratch: the actions an event fires
+  std::vector<bool> deployed_;       ///< per parachute: open (and not replaced)
   State after_action_{};
   FlightResult result_;
   int apogees_ = 0;

@@ -50,6 +50,12 @@ struct ParachuteSettings {
   Trigger trigger = Trigger::on(TriggerKind::apogee);
   /// Time from the trigger to the full canopy (RocketPy's lag): C_D S is added as a step then.
   double lag_s = 0.0;
+  /// The canopy whose C_D S this one's replaces when it opens (RocketPy's convention: a main
+  /// replaces its drogue); empty: it adds to those open.
+  std::string replaces;
+  /// Whether the body's own aerodynamic forces still act once this canopy is open (RocketPy
+  /// leaves them out under a parachute; ascent keeps them by default).
+  bool body_drag = true;
 };
 
 struct VehicleSettings {
