@@ -370,8 +370,12 @@ void write_summary_json(const std::filesystem::path& file, const MissionSettings
   } else {
     j["apogee"] = nullptr;
   }
-  j["max_dynamic_pressure"] = extremum(m.max_dynamic_pressure_Pa, "value_Pa");
-  j["max_mach"] = extremum(m.max_mach, "value");
+  // NOTE: null where the flight met no air (vacuum, or above it all the way): no maximum to speak
+  // of.
+  j["max_dynamic_pressure"] = m.max_dynamic_pressure_Pa.value > 0.0
+                                  ? extremum(m.max_dynamic_pressure_Pa, "value_Pa")
+                                  : nlohmann::json(nullptr);
+  j["max_mach"] = m.max_mach.value > 0.0 ? extremum(m.max_mach, "value") : nlohmann::json(nullptr);
   j["max_speed"] = extremum(m.max_speed_m_s, "value_m_s");
   j["max_acceleration"] = extremum(m.max_acceleration_g, "value_g");
   if (m.rail_exit) {
@@ -566,9 +570,11 @@ std::string format_summary_text(const MissionSettings& mission, const FlightResu
     line("rail exit", format("%.2f m/s at t = %.3f s", s.speed_m_s, s.time_s));
   }
   const auto& q = m.max_dynamic_pressure_Pa;
-  line("max dynamic pressure",
-       format("%.0f Pa at t = %.3f s, %.1f m above the ellipsoid", q.value, q.time_s, q.height_m));
-  line("max Mach", format("%.3f at t = %.3f s", m.max_mach.value, m.max_mach.time_s));
+  if (q.value > 0.0)
+    line("max dynamic pressure", format("%.0f Pa at t = %.3f s, %.1f m above the ellipsoid",
+                                        q.value, q.time_s, q.height_m));
+  if (m.max_mach.value > 0.0)
+    line("max Mach", format("%.3f at t = %.3f s", m.max_mach.value, m.max_mach.time_s));
   line("max speed", format("%.2f m/s at t = %.3f s (Earth-relative)", m.max_speed_m_s.value,
                            m.max_speed_m_s.time_s));
   line("max acceleration", format("%.2f g at t = %.3f s (sensed, g = 9.80665 m/s^2)",
