@@ -57,9 +57,11 @@ PolarAcceleration polar_force_acceleration(double sin_phi, double cos_phi, doubl
 
 // ------------------------------------------------------------------------------- the engine
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 
 template <std::size_t N, class Model>
 PlanarRun<N> run_planar(const Model& model, const std::array<double, N>& x0, double t0,
@@ -223,7 +225,9 @@ PlanarRun<N> run_planar(const Model& model, const std::array<double, N>& x0, dou
   }
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 template <std::size_t N, class Model>
 std::array<double, N> propagate_planar(const Model& model, const std::array<double, N>& x0,

@@ -56,8 +56,9 @@ TEST(LinearTable, CopiesOutliveTheOriginalAndMovedFromTablesStayWhole) {
   EXPECT_EQ(copy.size(), 50u);
   LinearTable moved_to = std::move(copy);
   EXPECT_EQ(moved_to(1.234), at);
-  EXPECT_EQ(copy(1.234), at);  // NOLINT(bugprone-use-after-move): the point of the test
-  assigned = assigned;         // self-assignment
+  EXPECT_EQ(copy(1.234), at);            // NOLINT(bugprone-use-after-move): the point of the test
+  const LinearTable& itself = assigned;  // (a reference: clang refuses `a = a` written out)
+  assigned = itself;                     // self-assignment
   EXPECT_EQ(assigned(1.234), at);
   EXPECT_EQ(assigned.x().size(), 50u);
   EXPECT_EQ(assigned.y()[10], y[10]);

@@ -16,7 +16,9 @@ std::atomic<long> g_allocations{0};
 // counter is only read around simulate() calls below, so other tests are unaffected.
 // NOTE: GCC 12 sees these replacements inlined next to a std::string's delete and reports
 // malloc/free as mismatched with new/delete (-Wmismatched-new-delete): here they are the pair.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;

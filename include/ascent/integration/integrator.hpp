@@ -25,9 +25,11 @@ namespace ascent {
 // NOTE: GCC 12 reports Odeint's stepper copy constructors (buffers filled on first use) as
 // (-Wmaybe-)uninitialized when they are inlined here: they copy scratch buffers that are always
 // written before they are read.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 
 template <class System>
 class Integrator {
@@ -232,6 +234,8 @@ class Integrator {
   bool started_ = false;
 };
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 }  // namespace ascent
