@@ -1730,21 +1730,248 @@ void read_output(Table& root, MissionSettings& m) {
   if (t) t->finish();
 }
 
+/// The message for a syntax error the TOML parser reported.
+std::string syntax_error_text(const toml::parse_error& e) {
+  std::string description(e.description());
+  constexpr std::string_view kPrefix = "Error while parsing ";
+  if (description.compare(0, kPrefix.size(), kPrefix) == 0)
+    description = " while parsing " + description.substr(kPrefix.size());
+  else
+    description = ": " + description;
+  return "TOML syntax error" + description;
+}
+
+/// The length of the well-formed UTF-8 sequence at text[i] (whose first byte is not ASCII) and
+/// its code point; 0 when the bytes there are not UTF-8.
+std::size_t utf8_sequence(std::string_view text, std::size_t i, char32_t& code_point) {
+  const auto byte = [&](std::size_t k) {
+    return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0u;
+  };
+  const unsigned b0 = byte(0);
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+  if (b0 >= 0xC2 && b0 <= 0xDF) {
+    n = 2;
+  } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+    n = 3;
+    if (b0 == 0xE0) lo = 0xA0;
+    if (b0 == 0xED) hi = 0x9F;  // no surrogates
+  } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+    n = 4;
+    if (b0 == 0xF0) lo = 0x90;
+    if (b0 == 0xF4) hi = 0x8F;
+  } else {
+    return 0;
+  }
+  char32_t cp = b0 & (0x7Fu >> n);
+  for (std::size_t k = 1; k < n; ++k) {
+    const unsigned b = byte(k);
+    if (b < (k == 1 ? lo : 0x80u) || b > (k == 1 ? hi : 0xBFu)) return 0;
+    cp = (cp << 6) | (b & 0x3F);
+  }
+  code_point = cp;
+  return n;
+}
+
+/// "character '°' (U+00B0)", or "byte 0xFF (not UTF-8)", for the non-ASCII character at text[i].
+std::string character_at(std::string_view text, std::size_t i) {
+  char32_t cp = 0;
+  const std::size_t n = utf8_sequence(text, i, cp);
+  char code[16];
+  if (n == 0) {
+    std::snprintf(code, sizeof code, "0x%02X",
+                  static_cast<unsigned>(static_cast<unsigned char>(text[i])));
+    return std::string("byte ") + code + " (not UTF-8)";
+  }
+  std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned>(cp));
+  return "character '" + std::string(text.substr(i, n)) + "' (" + code + ")";
+}
+
+bool is_bare_key_character(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+         c == '-';
+}
+
+/// Throws the InputError for what screen_toml found at `at` (offset `offset` in `text`), unless
+/// the lines before it hold a syntax error of their own: that one comes first.
+[[noreturn]] void fail_screened(const Source& source, std::string_view text, std::size_t offset,
+                                Location at, const std::string& message) {
+  const std::size_t line_start = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+  if (line_start != std::string_view::npos && offset > 0) {
+    try {
+      (void)toml::parse(text.substr(0, line_start + 1), source.file().string());
+    } catch (const toml::parse_error& e) {
+      // NOTE: the lines before may end inside a construct (a multi-line array) that goes on at
+      // `at`: the end of the text found there is not a mistake of theirs.
+      if (e.description().find("end-of-file") == std::string_view::npos)
+        source.fail(location_of(e.source()), syntax_error_text(e));
+    }
+  }
+  source.fail(at, message);
+}
+
+/// Refuses, with its location, what the TOML parser would not report cleanly.
+// NOTE: Debian's toml++ 3.3.0 reaches undefined behaviour on two kinds of input instead of
+// reporting them: a non-ASCII character outside a string or a comment, in the ranges its
+// is_non_ascii_horizontal_whitespace() does not expect (U+00A1-U+0499 among them, so the typo
+// `rail_elevation_deg = 85°`), ends in TOML_UNREACHABLE; a table header whose name starts with
+// anything but a bare-key character or a quote (`[!]`) fails an assertion, an assumption under
+// NDEBUG. TOML allows non-ASCII characters only in strings and comments, so every such
+// character is refused here, as are such headers, before the text reaches the parser. This scan
+// follows TOML's strings (basic, literal, multi-line), comments and brackets; where a file is
+// malformed in another way the parser reports that.
+void screen_toml(const Source& source, std::string_view text) {
+  enum class State { outside, comment, basic, literal, multiline_basic, multiline_literal };
+  State state = State::outside;
+  int line = 1;
+  std::size_t line_start = 0;
+  int depth = 0;           // open '[' and '{' outside strings and comments
+  bool line_blank = true;  // nothing but blanks so far on this line (outside a value)
+  bool skipping = false;   // after a line-ending backslash in a multi-line basic string
+  std::size_t i = 0;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") i = line_start = 3;  // a byte-order mark
+  const auto here = [&](std::size_t at) {
+    int column = 1;  // in characters, as the parser counts them
+    for (std::size_t k = line_start; k < at; ++k)
+      column += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
+    return Location{line, column};
+  };
+  const auto quotes_at = [&](std::size_t at, char q) {
+    std::size_t n = 0;
+    while (at + n < text.size() && text[at + n] == q) ++n;
+    return n;
+  };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      line_start = i + 1;
+      line_blank = true;
+      // A single-line string or a comment ends here (a string left open is the parser's error).
+      if (state != State::multiline_basic && state != State::multiline_literal)
+        state = State::outside;
+      ++i;
+      continue;
+    }
+    switch (state) {
+      case State::comment:
+        ++i;
+        continue;
+      case State::basic:
+      case State::multiline_basic:
+        if (state == State::multiline_basic && skipping) {
+          // After a line-ending backslash, the parser trims blanks and line breaks, testing the
+          // first other character for (non-ASCII) whitespace.
+          if (c == ' ' || c == '\t' || c == '\r') {
+            ++i;
+            continue;
+          }
+          skipping = false;
+          if (static_cast<unsigned char>(c) >= 0x80)
+            fail_screened(source, text, i, here(i),
+                          "after a line-ending backslash the string must go on with an ASCII "
+                          "character, found " +
+                              character_at(text, i) +
+                              " (a limitation of the TOML parser, toml++ 3.3.0)");
+        }
+        if (c == '\\') {  // an escape: the next character is the string's (a newline is counted)
+          const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+          if (state == State::multiline_basic) {
+            if (static_cast<unsigned char>(next) >= 0x80)
+              fail_screened(
+                  source, text, i + 1, here(i + 1),
+                  "unknown escape sequence: " + character_at(text, i + 1) + " after '\\'");
+            if (next == ' ' || next == '\t' || next == '\r' || next == '\n') {
+              skipping = true;
+              ++i;
+              continue;
+            }
+          }
+          i += i + 1 < text.size() && next != '\n' ? 2 : 1;
+          continue;
+        }
+        [[fallthrough]];
+      case State::literal:
+      case State::multiline_literal: {
+        const bool multiline = state == State::multiline_basic || state == State::multiline_literal;
+        const char q = state == State::basic || state == State::multiline_basic ? '"' : '\'';
+        const std::size_t n = quotes_at(i, q);
+        if (!multiline && n >= 1) {
+          state = State::outside;
+          ++i;
+        } else if (multiline && n >= 3) {  // the end, after up to two quotes of the string's own
+          state = State::outside;
+          i += std::min<std::size_t>(n, 5);
+        } else {
+          i += std::max<std::size_t>(n, 1);
+        }
+        continue;
+      }
+      case State::outside:
+        break;
+    }
+    if (static_cast<unsigned char>(c) >= 0x80)
+      fail_screened(source, text, i, here(i),
+                    "unexpected " + character_at(text, i) +
+                        ": outside strings and comments TOML allows ASCII characters only");
+    if (c == '#') {
+      state = State::comment;
+    } else if (c == '"' || c == '\'') {
+      const std::size_t n = quotes_at(i, c);
+      if (n >= 3) {
+        state = c == '"' ? State::multiline_basic : State::multiline_literal;
+        i += 3;
+        line_blank = false;
+        continue;
+      }
+      if (n == 2) {  // an empty string
+        i += 2;
+        line_blank = false;
+        continue;
+      }
+      state = c == '"' ? State::basic : State::literal;
+    } else if (c == '[' && depth == 0 && line_blank) {
+      // A table header: its name must start with a bare-key character or a quote.
+      std::size_t k = i + 1;
+      const auto skip_blanks = [&] {
+        while (k < text.size() && (text[k] == ' ' || text[k] == '\t')) ++k;
+      };
+      skip_blanks();
+      bool check = true;
+      if (k < text.size() && text[k] == '[') {
+        check = k == i + 1;  // [[array of tables]]; "[ [" is the parser's error
+        ++k;
+        skip_blanks();
+      }
+      if (check && k < text.size() && text[k] != ']' && text[k] != '"' && text[k] != '\'' &&
+          !is_bare_key_character(text[k]) && static_cast<unsigned char>(text[k]) < 0x80) {
+        const std::string seen = text[k] == '\n' || text[k] == '\r' ? "the end of the line"
+                                 : std::isprint(static_cast<unsigned char>(text[k]))
+                                     ? "'" + std::string(1, text[k]) + "'"
+                                     : "a control character";
+        fail_screened(source, text, k, here(k),
+                      "a table header needs a name (letters, digits, '_', '-' or a quoted "
+                      "string) after '[', found " +
+                          seen);
+      }
+    }
+    if (c == '[' || c == '{') ++depth;
+    if ((c == ']' || c == '}') && depth > 0) --depth;
+    if (c != ' ' && c != '\t' && c != '\r') line_blank = false;
+    ++i;
+  }
+}
+
 /// The parsed mission file; `bytes` receives its text when given.
 toml::table parse_document(const Source& source, std::string* bytes = nullptr) {
   const fs::path& file = source.file();
   const std::string text = read_text_file(file, "mission file");
   if (bytes != nullptr) *bytes = text;
+  screen_toml(source, text);
   try {
     return toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
-    std::string description(e.description());
-    constexpr std::string_view kPrefix = "Error while parsing ";
-    if (description.compare(0, kPrefix.size(), kPrefix) == 0)
-      description = " while parsing " + description.substr(kPrefix.size());
-    else
-      description = ": " + description;
-    source.fail(location_of(e.source()), "TOML syntax error" + description);
+    source.fail(location_of(e.source()), syntax_error_text(e));
   }
 }
 

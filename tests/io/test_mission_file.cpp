@@ -776,6 +776,55 @@ TEST_F(MissionFile, ErrorsInInlineTablesAndSuggestions) {
             at(1, 10) + "missing required key 'longitude_deg' in [launch]");
 }
 
+// Debian's toml++ 3.3.0 reaches undefined behaviour or an assertion on these (a non-ASCII
+// character outside strings and comments, a header name that starts with neither a bare-key
+// character nor a quote, a non-ASCII character after a backslash in a multi-line string): the
+// reader refuses them first, at their place. Before, a sanitized build stopped inside the parser.
+TEST_F(MissionFile, TextThatTheTomlParserCannotReadIsRefusedAtItsPlace) {
+  const std::string ascii_only = ": outside strings and comments TOML allows ASCII characters only";
+  EXPECT_EQ(error_of(kFreeStart + kBall + "[integration]\nmax_step_s = 1.0\xC2\xB5\n"),
+            at(13, 17) + "unexpected character '\xC2\xB5' (U+00B5)" + ascii_only);
+  // Columns count characters: the two before it on the line are two bytes each.
+  EXPECT_EQ(error_of("[mission]\nname = \"\xC3\xA9\xC3\xA9\" \xE2\x80\x94\n"),
+            at(2, 13) + "unexpected character '\xE2\x80\x94' (U+2014)" + ascii_only);
+  EXPECT_EQ(error_of("[mission]\nname = \"a\"\n\xFF = 1\n"),
+            at(3, 1) + "unexpected byte 0xFF (not UTF-8)" + ascii_only);
+  // In a multi-line array, whose lines start at depth 1 (no header there).
+  EXPECT_EQ(error_of("[mission]\nname = \"a\"\nx = [\n  [1, 2],\n  3\xC2\xB0,\n]\n"),
+            at(5, 4) + "unexpected character '\xC2\xB0' (U+00B0)" + ascii_only);
+  const std::string header =
+      "a table header needs a name (letters, digits, '_', '-' or a quoted string) after '[', "
+      "found ";
+  EXPECT_EQ(error_of("[[!]]\n"), at(1, 3) + header + "'!'");
+  EXPECT_EQ(error_of("[mission]\nname = \"a\"\n  [ .a]\n"), at(3, 5) + header + "'.'");
+  EXPECT_EQ(error_of("[\nname = 1\n"), at(1, 2) + header + "the end of the line");
+  EXPECT_EQ(error_of("[mission]\nname = \"\"\"a\\\n  \xC3\x9C\"\"\"\n"),
+            at(3, 3) +
+                "after a line-ending backslash the string must go on with an ASCII character, "
+                "found character '\xC3\x9C' (U+00DC) (a limitation of the TOML parser, toml++ "
+                "3.3.0)");
+  EXPECT_EQ(error_of("[mission]\nname = \"\"\"a\\\xC3\x9C\"\"\"\n"),
+            at(2, 13) + "unknown escape sequence: character '\xC3\x9C' (U+00DC) after '\\'");
+  // A syntax error on an earlier line is reported first, as the parser would.
+  EXPECT_EQ(error_of("[mission]\nname = \"broken\nx = 1\xC2\xB0\n"),
+            at(2, 15) +
+                "TOML syntax error while parsing string: unescaped control characters other than "
+                "TAB (U+0009) are explicitly prohibited");
+}
+
+TEST_F(MissionFile, NonAsciiTextInStringsAndCommentsIsRead) {
+  const MissionSettings m = read(
+      "\xEF\xBB\xBF# \xC3\x9C"
+      "ber 85\xC2\xB0 [!]\n"
+      "[mission] # \xE2\x80\x94 \xC2\xB0\n"
+      "name = \"\"\"H\xC3\xB6he \"\xC2\xB0\" \\\n   x\xC2\xB0 '\xC2\xB1' [!]\"\"\"\n" +
+      kFreeStart + kBall);
+  EXPECT_EQ(m.name, "H\xC3\xB6he \"\xC2\xB0\" x\xC2\xB0 '\xC2\xB1' [!]");
+  EXPECT_EQ(read("[mission]\nname = '''\xC2\xB0 ''\\'''\n" + kFreeStart + kBall).name,
+            "\xC2\xB0 ''\\");
+  EXPECT_EQ(read("[\"mission\"]\n\"name\" = '\xC2\xB0#'\n" + kFreeStart + kBall).name, "\xC2\xB0#");
+}
+
 // ---------------------------------------------------------------------------------------------
 // The corpus of malformed files: one per kind of mistake, each with its exact message. "@" in an
 // expected message stands for the corpus folder.
@@ -790,6 +839,14 @@ const ErrorCase kErrorCases[] = {
     {"syntax_error.toml",
      "@/syntax_error.toml:3:15: error: TOML syntax error while parsing string: unescaped control "
      "characters other than TAB (U+0009) are explicitly prohibited"},
+    // what Debian's toml++ 3.3.0 does not report itself (undefined behaviour, an assertion):
+    // before, a sanitized build stopped in the parser; a release build said "TOML syntax error"
+    {"degree_sign_after_value.toml",
+     "@/degree_sign_after_value.toml:4:21: error: unexpected character '\xC2\xB0' (U+00B0): "
+     "outside strings and comments TOML allows ASCII characters only"},
+    {"table_header_without_name.toml",
+     "@/table_header_without_name.toml:9:2: error: a table header needs a name (letters, "
+     "digits, '_', '-' or a quoted string) after '[', found '!'"},
     // keys and tables
     {"unknown_key_suggestion.toml",
      "@/unknown_key_suggestion.toml:11:1: error: unknown key 'structure_mas_kg' in "
