@@ -12,6 +12,23 @@ endif()
 option(ASCENT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ASCENT_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(ASCENT_WERROR "Treat warnings in ascent's own code as errors" ON)
+option(ASCENT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ASCENT_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang, implies ASCENT_SANITIZE)"
+       OFF)
+
+# Sanitizers apply to every target (the library, the command, the tests, the fuzz targets), and
+# any finding stops the program with a non-zero status (no recovery).
+if(ASCENT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ASCENT_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(ASCENT_SANITIZE ON)
+endif()
+if(ASCENT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -43,6 +60,10 @@ endif()
 get_target_property(ASCENT_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(ascent SYSTEM PUBLIC ${ASCENT_TOML_INCLUDE})
 target_compile_definitions(ascent PUBLIC TOML_HEADER_ONLY=1)
+if(ASCENT_BUILD_FUZZERS)
+  # Coverage feedback for libFuzzer from the library's code (the readers, toml++ inlined in them).
+  target_compile_options(ascent PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 target_link_libraries(ascent PUBLIC Eigen3::Eigen Boost::headers ${ASCENT_GEOGRAPHICLIB}
                       nlohmann_json::nlohmann_json PRIVATE ascent_warnings)
 
@@ -61,7 +82,9 @@ target_link_libraries(ascent_cli PRIVATE ascent CLI11::CLI11 ascent_warnings)
 # headers, as a dynamic executable's does.
 include(CheckLinkerFlag)
 check_linker_flag(CXX -static-pie ASCENT_HAS_STATIC_PIE)
-if(ASCENT_HAS_STATIC_PIE)
+if(ASCENT_SANITIZE)
+  # The sanitizers' run-times need the dynamic loader: a plain dynamic executable.
+elseif(ASCENT_HAS_STATIC_PIE)
   target_link_options(ascent_cli PRIVATE -static-pie)
 else()
   target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
@@ -70,6 +93,9 @@ endif()
 if(ASCENT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ASCENT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(ASCENT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

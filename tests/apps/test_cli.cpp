@@ -351,11 +351,28 @@ TEST(Cli, MonteCarloRefusesBadOptionsWithStatus2) {
 // Before: --samples 4e9 allocated the study's indices up front (32 GB), ignored SIGTERM for
 // 50-100 s and died of std::bad_alloc. Under a 1 GiB address-space limit it now flies and stops
 // cleanly on SIGTERM (status 143), leaving a study that --resume can complete.
+// NOTE: AddressSanitizer reserves terabytes of address space for its shadow memory and cannot
+// start under `ulimit -v`: there, its own limits stand for it (no allocation above 1 GiB, and the
+// process stopped beyond 1 GiB resident).
+#if defined(__SANITIZE_ADDRESS__)
+#define ASCENT_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ASCENT_TEST_UNDER_ASAN 1
+#endif
+#endif
 TEST(Cli, AHugeStudyAllocatesPerBatchAndHonoursSigterm) {
   const fs::path work = scratch("mc_huge");
   fs::create_directories(work);
+#ifdef ASCENT_TEST_UNDER_ASAN
+  const std::string limit =
+      "export "
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:max_allocation_size_mb=1024:hard_rss_limit_mb=1024\"";
+#else
+  const std::string limit = "ulimit -v 1048576";
+#endif
   const std::string command =
-      "cd \"" + work.string() + "\" && bash -c 'ulimit -v 1048576; \"" + ASCENT_CLI_PATH +
+      "cd \"" + work.string() + "\" && bash -c '" + limit + "; \"" + ASCENT_CLI_PATH +
       "\" montecarlo \"" + ASCENT_EXAMPLES_DIR +
       "/calisto_dispersed.toml\" --samples 4e9 --threads 2 --out mc 2> err.txt & pid=$!; "
       "sleep 3; kill -TERM $pid; wait $pid'";
