@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ascent needs to build, test and plot. Skips what is already present.
 set -euo pipefail
-packages=(build-essential cmake libeigen3-dev libboost-dev libgeographiclib-dev libtomlplusplus-dev
-          libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev hyperfine python3
-          python3-matplotlib)
+# clang and its sanitizer and libFuzzer run-times (libclang-rt) build scripts/sanitize.sh's checks.
+packages=(build-essential cmake clang libclang-rt-14-dev libeigen3-dev libboost-dev
+          libgeographiclib-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libgtest-dev
+          libbenchmark-dev hyperfine python3 python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
