@@ -12,6 +12,23 @@ endif()
 option(ASCENT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ASCENT_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(ASCENT_WERROR "Treat warnings in ascent's own code as errors" ON)
+option(ASCENT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ASCENT_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang, implies ASCENT_SANITIZE)"
+       OFF)
+
+# Sanitizers apply to every target (the library, the command, the tests, the fuzz targets), and
+# any finding stops the program with a non-zero status (no recovery).
+if(ASCENT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ASCENT_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(ASCENT_SANITIZE ON)
+endif()
+if(ASCENT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -45,6 +62,10 @@ endif()
 get_target_property(ASCENT_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(ascent SYSTEM PUBLIC ${ASCENT_TOML_INCLUDE})
 target_compile_definitions(ascent PUBLIC TOML_HEADER_ONLY=1)
+if(ASCENT_BUILD_FUZZERS)
+  # Coverage feedback for libFuzzer from the library's code (the readers, toml++ inlined in them).
+  target_compile_options(ascent PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 target_link_libraries(ascent PUBLIC Eigen3::Eigen Boost::headers ${ASCENT_GEOGRAPHICLIB}
                       nlohmann_json::nlohmann_json NLopt::nlopt PRIVATE ascent_warnings)
 
@@ -58,11 +79,17 @@ target_link_libraries(ascent_cli PRIVATE ascent CLI11::CLI11 ascent_warnings)
 # of the command's start. The command was once a static position-independent executable
 # (-static-pie: 19.8 → 17.6 ms for `ascent run examples/calisto.toml`); Debian ships NLopt as a
 # shared library only, so the command is now dynamic, with libc, libm and libnlopt loaded at start.
-target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
+if(NOT ASCENT_SANITIZE)
+  # The sanitizers' run-times want the C++ runtime shared: linked in only without them.
+  target_link_options(ascent_cli PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 
 if(ASCENT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ASCENT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(ASCENT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -28,9 +28,11 @@ namespace ascent {
 // NOTE: GCC 12 reports Odeint's stepper copy constructors (buffers filled on first use) as
 // (-Wmaybe-)uninitialized when they are inlined here: they copy scratch buffers that are always
 // written before they are read.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 
 /// System: the right-hand side, a function object with its State (a std::array) as
 /// System::State; its dimension is the steppers' (a longer state changes no integrator).
@@ -240,6 +242,8 @@ class Integrator {
   bool started_ = false;
 };
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 }  // namespace ascent
