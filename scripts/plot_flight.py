@@ -56,6 +56,26 @@ class InputError(Exception):
     pass
 
 
+
+def save_png(fig, path, dpi):
+    """Writes the figure to a new file beside `path`, then renames it over `path`: a symbolic link
+    planted at `path` is replaced, never followed, and an interrupted run leaves no half-written
+    image (the command's own result files are written the same way)."""
+    import tempfile
+    folder, name = os.path.split(path)
+    fd, part = tempfile.mkstemp(prefix="." + name + ".", suffix=".part", dir=folder or ".")
+    try:
+        with os.fdopen(fd, "wb") as out:
+            fig.savefig(out, format="png", dpi=dpi)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(part, 0o666 & ~mask)  # mkstemp's file is private; a plot is not
+        os.replace(part, path)
+    except BaseException:
+        if os.path.exists(part):
+            os.remove(part)
+        raise
+
 def read_table(path, leading=()):
     """Reads a CSV file written by ascent: returns (text columns, numeric columns) as dicts of
     lists. `leading` names the text columns (events.csv: event, label); all others are numbers."""
@@ -227,7 +247,7 @@ def plot_all(directory, series, marks):
 
     def save(fig, name):
         fig.tight_layout()
-        fig.savefig(os.path.join(directory, name), dpi=120)
+        save_png(fig, os.path.join(directory, name), 120)
         plt.close(fig)
 
     # Height vs time.

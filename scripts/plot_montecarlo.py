@@ -35,6 +35,26 @@ HISTOGRAMS = [name for name in OUTCOMES
               if name not in ("apogee_height_m", "impact_latitude_deg", "impact_longitude_deg")]
 
 
+
+def save_png(fig, path, dpi):
+    """Writes the figure to a new file beside `path`, then renames it over `path`: a symbolic link
+    planted at `path` is replaced, never followed, and an interrupted run leaves no half-written
+    image (the command's own result files are written the same way)."""
+    import tempfile
+    folder, name = os.path.split(path)
+    fd, part = tempfile.mkstemp(prefix="." + name + ".", suffix=".part", dir=folder or ".")
+    try:
+        with os.fdopen(fd, "wb") as out:
+            fig.savefig(out, format="png", dpi=dpi)
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(part, 0o666 & ~mask)  # mkstemp's file is private; a plot is not
+        os.replace(part, path)
+    except BaseException:
+        if os.path.exists(part):
+            os.remove(part)
+        raise
+
 def fail(message):
     sys.stderr.write("plot_montecarlo.py: " + message + "\n")
     sys.exit(2)
@@ -120,7 +140,7 @@ def main(argv):
         ax.legend(fontsize=8, loc="best")
         ax.set_title("Impact points, " + title)
         fig.tight_layout()
-        fig.savefig(os.path.join(folder, "impact_scatter.png"), dpi=120)
+        save_png(fig, os.path.join(folder, "impact_scatter.png"), 120)
         plt.close(fig)
 
     def histogram(ax, name):
@@ -144,7 +164,7 @@ def main(argv):
         ax.set_title("Apogee above the launch site, " + title + " (5, 50, 95 %: dotted/dashed)")
         ax.legend(fontsize=8)
         fig.tight_layout()
-        fig.savefig(os.path.join(folder, "apogee.png"), dpi=120)
+        save_png(fig, os.path.join(folder, "apogee.png"), 120)
         plt.close(fig)
 
     shown = [name for name in HISTOGRAMS if finite([r[name] for r in dispersed])]
@@ -158,7 +178,7 @@ def main(argv):
             ax.axis("off")
         fig.suptitle("Outcomes, " + title)
         fig.tight_layout()
-        fig.savefig(os.path.join(folder, "outcomes.png"), dpi=110)
+        save_png(fig, os.path.join(folder, "outcomes.png"), 110)
         plt.close(fig)
     return 0
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "ascent/dynamics/flight_model.hpp"
 #include "ascent/integration/integrator.hpp"
@@ -172,19 +174,39 @@ class FlightRunner {
     emit_outputs_until(
         t, [&](double, State& out) { out = x; }, true);
 
-    while (!sequence_.done()) {
-      sequence_.run_timed_actions(t, x);
-      if (sequence_.take_parachute_opened()) use_parachute_settings();
-      if (sequence_.done()) break;
-      if (!sequence_.liftoff_checked()) sequence_.check_liftoff_at_start(t, x);
-      if (sequence_.done()) break;
-      integrate_segment(t, x);
+    try {
+      while (!sequence_.done()) {
+        sequence_.run_timed_actions(t, x);
+        if (sequence_.take_parachute_opened()) use_parachute_settings();
+        if (sequence_.done()) break;
+        if (!sequence_.liftoff_checked()) sequence_.check_liftoff_at_start(t, x);
+        if (sequence_.done()) break;
+        integrate_segment(t, x);
+      }
+    } catch (const DomainError& e) {
+      throw DomainError(std::string(e.what()) + where_it_failed(t, x));
     }
     sequence_.finish(t, x);
     return std::move(sequence_.result());
   }
 
  private:
+  /// Where a flight failed: the state at the start of the segment it failed in (t, x), and where
+  /// the integrator's last accepted step ended.
+  std::string where_it_failed(double t, const State& x) const {
+    char text[320];
+    const Vec3 r(x[0], x[1], x[2]), v(x[3], x[4], x[5]);
+    const double height = r.allFinite() ? model_.geodesy().to_geodetic(r).height_m
+                                        : std::numeric_limits<double>::quiet_NaN();
+    std::snprintf(text, sizeof text,
+                  " (the failing segment began at t = %.9g s, %.6g m above the ellipsoid, "
+                  "inertial speed %.6g m/s, mass %.6g kg; the last accepted step ended at t = "
+                  "%.9g s)",
+                  t, height, v.norm(), x[6],
+                  use_flight_path() ? flight_path_.current_time() : cartesian_.current_time());
+    return text;
+  }
+
   // NOTE: from the first opening on, for the rest of the flight (a parachute is never released):
   // the parachute tolerances, and a new trial of the stiff stepper once the descent settles.
   void use_parachute_settings() {

@@ -143,6 +143,21 @@ TEST(Cli, PlotsNeverHandAFolderNameToAShell) {
   EXPECT_FALSE(fs::exists(work / "PWNED2"));
 }
 
+// The plots are written like the results: a symbolic link planted at a plot's name is replaced,
+// never followed (before: matplotlib wrote the image into the link's target).
+TEST(Cli, PlotsNeverWriteThroughASymbolicLink) {
+  const fs::path work = scratch("plot_link");
+  fs::create_directories(work / "out");
+  std::ofstream(work / "target") << "keep\n";
+  fs::create_symlink("../target", work / "out" / "height.png");
+  const Outcome r = run_cli(
+      "run \"" + std::string(ASCENT_EXAMPLES_DIR) + "/calisto.toml\" --out out --plots", work);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(work / "target"), "keep\n");
+  EXPECT_FALSE(fs::is_symlink(work / "out" / "height.png"));
+  EXPECT_GT(fs::file_size(work / "out" / "height.png"), 1000u);
+}
+
 TEST(Cli, AtmosphereTable) {
   const Outcome r = run_cli("atmosphere --from 0 --to 10000 --step 5000", scratch("atm"));
   ASSERT_EQ(r.status, 0) << r.err;
