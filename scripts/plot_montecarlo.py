@@ -34,26 +34,10 @@ OUTCOMES = [
 HISTOGRAMS = [name for name in OUTCOMES
               if name not in ("apogee_height_m", "impact_latitude_deg", "impact_longitude_deg")]
 
+# NOTE: the one way ascent writes a plot (a new file renamed over the name), from plot_flight.py.
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_flight import save_png  # noqa: E402
 
-
-def save_png(fig, path, dpi):
-    """Writes the figure to a new file beside `path`, then renames it over `path`: a symbolic link
-    planted at `path` is replaced, never followed, and an interrupted run leaves no half-written
-    image (the command's own result files are written the same way)."""
-    import tempfile
-    folder, name = os.path.split(path)
-    fd, part = tempfile.mkstemp(prefix="." + name + ".", suffix=".part", dir=folder or ".")
-    try:
-        with os.fdopen(fd, "wb") as out:
-            fig.savefig(out, format="png", dpi=dpi)
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(part, 0o666 & ~mask)  # mkstemp's file is private; a plot is not
-        os.replace(part, path)
-    except BaseException:
-        if os.path.exists(part):
-            os.remove(part)
-        raise
 
 def fail(message):
     sys.stderr.write("plot_montecarlo.py: " + message + "\n")
