@@ -1184,9 +1184,10 @@ constexpr std::string_view kTriggerKinds[] = {"time_s",
 /// The trigger table `key` of t (`trigger = { height_above_ground_m = 130, crossing = "up" }`).
 /// Names of units and stages are checked against `vehicle`, whose stages are read by then.
 Trigger read_trigger(Table& parent, std::string_view key, const VehicleSettings& vehicle) {
-  Table t = *parent.table(
-      key, {"time_s", "event", "name", "height_above_ground_m", "height_above_ellipsoid_m", "mach",
-            "dynamic_pressure_Pa", "speed_m_s", "flight_path_angle_deg", "crossing", "delay_s"});
+  Table t =
+      *parent.table(key, {"time_s", "event", "name", "height_above_ground_m",
+                          "height_above_ellipsoid_m", "mach", "dynamic_pressure_Pa", "speed_m_s",
+                          "flight_path_angle_deg", "crossing", "delay_s", "max_check_s"});
   std::optional<std::string_view> kind_key;
   for (const std::string_view k : kTriggerKinds) {
     if (!t.has(k)) continue;
@@ -1259,6 +1260,7 @@ Trigger read_trigger(Table& parent, std::string_view key, const VehicleSettings&
   tr.crossing =
       t.choice<Crossing>("crossing", {{"up", Crossing::up}, {"down", Crossing::down}}, std::nullopt)
           .first;
+  tr.max_check_s = t.number_or("max_check_s", 0.0, kPositive);
   // A condition the flight can never meet in its direction.
   const bool down = tr.crossing == Crossing::down;
   const bool non_negative = tr.kind == TriggerKind::mach ||

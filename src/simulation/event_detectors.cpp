@@ -12,9 +12,9 @@ namespace {
 /// A detector with the mission's event tolerance and check interval.
 class BuiltIn : public EventDetector {
  public:
-  BuiltIn(const MissionSettings& m, int direction)
+  BuiltIn(const MissionSettings& m, int direction, double max_check_s = 0.0)
       : EventDetector(direction, m.integrator.event_time_tolerance_s,
-                      m.integrator.event_max_check_s) {}
+                      max_check_s > 0.0 ? max_check_s : m.integrator.event_max_check_s) {}
 };
 
 /// The vehicle's thrust overcomes its weight along the rail: g is the along-rail acceleration
@@ -204,7 +204,7 @@ class InsertionDetector final : public BuiltIn {
 class ConditionDetector final : public BuiltIn {
  public:
   ConditionDetector(const MissionSettings& m, std::size_t action, const Trigger& trigger)
-      : BuiltIn(m, trigger.crossing == Crossing::up ? +1 : -1),
+      : BuiltIn(m, trigger.crossing == Crossing::up ? +1 : -1, trigger.max_check_s),
         action_(action),
         trigger_(trigger),
         after_apogee_(trigger.crossing == Crossing::down &&

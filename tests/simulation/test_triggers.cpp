@@ -109,6 +109,26 @@ TEST_F(Triggers, HeightsUpAndDownAtTheClosedFormsInstants) {
     }
 }
 
+// A condition with a check interval of its own (0.05 s, the mission's 5 s for the others) is
+// sampled on its own grid inside each step: the crossing is the closed form's, and every other
+// event of the flight is where it is without it.
+TEST_F(Triggers, AConditionsOwnCheckIntervalFindsTheSameCrossing) {
+  const FlightResult fine = fly(projectile(
+      "vacuum",
+      probe("{ height_above_ground_m = 100.0, crossing = \"down\", max_check_s = 0.05 }")));
+  const FlightResult plain =
+      fly(projectile("vacuum", probe("{ height_above_ground_m = 100.0, crossing = \"down\" }")));
+  const EventRecord* e = find(fine, EventKind::parachute_trigger);
+  ASSERT_NE(e, nullptr);
+  const double root = std::sqrt(kVy * kVy - 2.0 * kG * 100.0);
+  EXPECT_NEAR(e->state.time_s, (kVy + root) / kG, 1e-8);
+  ASSERT_EQ(fine.events.size(), plain.events.size());
+  for (std::size_t i = 0; i < fine.events.size(); ++i) {
+    EXPECT_EQ(fine.events[i].kind, plain.events[i].kind) << i;
+    EXPECT_NEAR(fine.events[i].state.time_s, plain.events[i].state.time_s, 1e-8) << i;
+  }
+}
+
 // Speed falls to its minimum v0 cos a at the apex and rises after it.
 TEST_F(Triggers, SpeedAndFlightPathAngleAtTheClosedFormsInstants) {
   const double s = 80.0, root = std::sqrt(s * s - kVx * kVx);

@@ -39,13 +39,18 @@ struct Trigger {
   Crossing crossing = Crossing::up;
   std::string name;  ///< burnout, stage_separation: the unit or stage; empty: any
   double delay_s = 0.0;
+  /// A condition's largest check interval (s; 0: the mission's event_max_check_s): how often it
+  /// is sampled at least, so a shorter excursion through its value may go unseen.
+  double max_check_s = 0.0;
 
-  static Trigger at_time(double t_s) { return {TriggerKind::time, t_s, Crossing::up, {}, 0.0}; }
+  static Trigger at_time(double t_s) {
+    return {TriggerKind::time, t_s, Crossing::up, {}, 0.0, 0.0};
+  }
   static Trigger on(TriggerKind kind, std::string name = {}, double delay_s = 0.0) {
-    return {kind, 0.0, Crossing::up, std::move(name), delay_s};
+    return {kind, 0.0, Crossing::up, std::move(name), delay_s, 0.0};
   }
   static Trigger when(TriggerKind kind, double value, Crossing crossing, double delay_s = 0.0) {
-    return {kind, value, crossing, {}, delay_s};
+    return {kind, value, crossing, {}, delay_s, 0.0};
   }
   bool operator==(const Trigger&) const = default;
   /// Whether the trigger is a condition on the flight's state (a switching function).
