@@ -1852,6 +1852,11 @@ void screen_toml(const Source& source, std::string_view text) {
   int depth = 0;           // open '[' and '{' outside strings and comments
   bool line_blank = true;  // nothing but blanks so far on this line (outside a value)
   bool skipping = false;   // after a line-ending backslash in a multi-line basic string
+  // The last character outside strings and comments on this line, not a blank ('\n': none yet):
+  // a quote starts a string only where TOML has one (a key, or a value after '=', '[', ',', '{',
+  // '.'); elsewhere (`7"5.°`, found by fuzzing) the parser reads on as a value, and what follows
+  // is screened as outside strings.
+  char last = '\n';
   std::size_t i = 0;
   if (text.substr(0, 3) == "\xEF\xBB\xBF") i = line_start = 3;  // a byte-order mark
   const auto here = [&](std::size_t at) {
@@ -1871,6 +1876,7 @@ void screen_toml(const Source& source, std::string_view text) {
       ++line;
       line_start = i + 1;
       line_blank = true;
+      last = '\n';
       // A single-line string or a comment ends here (a string left open is the parser's error).
       if (state != State::multiline_basic && state != State::multiline_literal)
         state = State::outside;
@@ -1922,9 +1928,11 @@ void screen_toml(const Source& source, std::string_view text) {
         const std::size_t n = quotes_at(i, q);
         if (!multiline && n >= 1) {
           state = State::outside;
+          last = q;
           ++i;
         } else if (multiline && n >= 3) {  // the end, after up to two quotes of the string's own
           state = State::outside;
+          last = q;
           i += std::min<std::size_t>(n, 5);
         } else {
           i += std::max<std::size_t>(n, 1);
@@ -1940,7 +1948,8 @@ void screen_toml(const Source& source, std::string_view text) {
                         ": outside strings and comments TOML allows ASCII characters only");
     if (c == '#') {
       state = State::comment;
-    } else if (c == '"' || c == '\'') {
+    } else if ((c == '"' || c == '\'') && (last == '\n' || last == '=' || last == '[' ||
+                                           last == ',' || last == '{' || last == '.')) {
       const std::size_t n = quotes_at(i, c);
       if (n >= 3) {
         state = c == '"' ? State::multiline_basic : State::multiline_literal;
@@ -1951,6 +1960,7 @@ void screen_toml(const Source& source, std::string_view text) {
       if (n == 2) {  // an empty string
         i += 2;
         line_blank = false;
+        last = c;
         continue;
       }
       state = c == '"' ? State::basic : State::literal;
@@ -1981,7 +1991,10 @@ void screen_toml(const Source& source, std::string_view text) {
     }
     if (c == '[' || c == '{') ++depth;
     if ((c == ']' || c == '}') && depth > 0) --depth;
-    if (c != ' ' && c != '\t' && c != '\r') line_blank = false;
+    if (c != ' ' && c != '\t' && c != '\r') {
+      line_blank = false;
+      if (state == State::outside) last = c;
+    }
     ++i;
   }
 }
