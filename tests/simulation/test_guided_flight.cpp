@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <string>
 
-#include "../support/scratch_directory.hpp"
+#include "../support/mission_text.hpp"
 #include "ascent/guidance/tangent_steering.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
@@ -30,20 +30,9 @@ std::string number(double v) {
   return text;
 }
 
-class GuidedFlight : public ::testing::Test {
+class GuidedFlight : public test_support::MissionTextTest {
  protected:
-  MissionSettings read(const std::string& text) {
-    return io::read_mission(scratch_.write("mission.toml", text));
-  }
-  std::string error_of(const std::string& text) {
-    try {
-      (void)read(text);
-    } catch (const io::InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
-  test_support::ScratchDirectory scratch_{"guided"};
+  GuidedFlight() : MissionTextTest("guided") {}
 };
 
 TEST_F(GuidedFlight, LinearTangentPhaseReachesBrysonAndHosEndState) {
@@ -138,7 +127,7 @@ mode = "guided"
                                    "[guidance]\nperiapsis_height_m = 300e3\n"
                                    "apoapsis_height_m = 300e3\ninclination_deg = 1.0\n");
   EXPECT_NE(low.find("below the launch site's latitude"), std::string::npos) << low;
-  EXPECT_NE(low.find("mission.toml:"), std::string::npos) << low;
+  EXPECT_NE(low.find("bad.toml:"), std::string::npos) << low;
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "../support/scratch_directory.hpp"
+#include "../support/mission_text.hpp"
 #include "ascent/environment/atmosphere.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
@@ -57,10 +57,11 @@ interval_s = 0.0
 )";
 }
 
-class ParachuteOptions : public ::testing::Test {
+class ParachuteOptions : public test_support::MissionTextTest {
  protected:
+  ParachuteOptions() : MissionTextTest("chutes") {}
   double landing_speed(const std::string& options) {
-    const FlightResult r = simulate(io::read_mission(scratch_.write("m.toml", drop(options))));
+    const FlightResult r = fly(drop(options));
     EXPECT_TRUE(r.summary.impact.has_value());
     return r.summary.impact->speed_m_s;
   }
@@ -68,7 +69,6 @@ class ParachuteOptions : public ::testing::Test {
     const double rho = Us1976Atmosphere{}.at(0.0).density_kg_m3;
     return std::sqrt(2.0 * 20.0 * kStandardGravity / (rho * cd_area_m2));
   }
-  test_support::ScratchDirectory scratch_{"chutes"};
 };
 
 TEST_F(ParachuteOptions, ReplacesAndBodyDragSetTheDragAreaThatActs) {
@@ -84,17 +84,12 @@ TEST_F(ParachuteOptions, ReplacesAndBodyDragSetTheDragAreaThatActs) {
 }
 
 TEST_F(ParachuteOptions, ReplacingNoCanopyIsRefusedAtItsKey) {
-  try {
-    (void)io::read_mission(scratch_.write("bad.toml", drop("replaces = \"drouge\"\n")));
-    FAIL() << "accepted";
-  } catch (const io::InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("bad.toml:"), std::string::npos) << what;
-    EXPECT_NE(what.find("'replaces' names no other parachute: \"drouge\" (parachutes: "
-                        "\"drogue\"; did you mean \"drogue\"?)"),
-              std::string::npos)
-        << what;
-  }
+  const std::string what = error_of(drop("replaces = \"drouge\"\n"));
+  EXPECT_NE(what.find("bad.toml:"), std::string::npos) << what;
+  EXPECT_NE(what.find("'replaces' names no other parachute: \"drouge\" (parachutes: "
+                      "\"drogue\"; did you mean \"drogue\"?)"),
+            std::string::npos)
+      << what;
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <string>
 
-#include "../support/scratch_directory.hpp"
+#include "../support/mission_text.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/simulation/simulation.hpp"
@@ -69,20 +69,9 @@ std::string probe(const std::string& trigger) {
   return "[[vehicle.parachutes]]\nname = \"probe\"\ncd_area_m2 = 0.0\ntrigger = " + trigger + "\n";
 }
 
-class Triggers : public ::testing::Test {
+class Triggers : public test_support::MissionTextTest {
  protected:
-  FlightResult fly(const std::string& text) {
-    return simulate(io::read_mission(scratch_.write("mission.toml", text)));
-  }
-  std::string error_of(const std::string& text) {
-    try {
-      (void)io::read_mission(scratch_.write("bad.toml", text));
-    } catch (const io::InputError& e) {
-      return e.what();
-    }
-    return "";
-  }
-  test_support::ScratchDirectory scratch_{"triggers"};
+  Triggers() : MissionTextTest("triggers") {}
 };
 
 const EventRecord* find(const FlightResult& r, EventKind kind, int nth = 0) {

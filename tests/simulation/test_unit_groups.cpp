@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "../support/scratch_directory.hpp"
+#include "../support/mission_text.hpp"
 #include "ascent/io/input_error.hpp"
 #include "ascent/io/mission_file.hpp"
 #include "ascent/simulation/simulation.hpp"
@@ -60,12 +60,9 @@ interval_s = 0.0
 )";
 }
 
-class UnitGroups : public ::testing::Test {
+class UnitGroups : public test_support::MissionTextTest {
  protected:
-  FlightResult fly(const std::string& text, const std::string& name) {
-    return simulate(io::read_mission(scratch_.write(name, text)));
-  }
-  test_support::ScratchDirectory scratch_{"groups"};
+  UnitGroups() : MissionTextTest("groups") {}
 };
 
 TEST_F(UnitGroups, ThreeBoostersAsOneEntryFlyAsThreeWrittenOut) {
@@ -93,14 +90,9 @@ TEST_F(UnitGroups, ThreeBoostersAsOneEntryFlyAsThreeWrittenOut) {
 }
 
 TEST_F(UnitGroups, ACountOfZeroIsRefusedAtItsKey) {
-  try {
-    (void)io::read_mission(scratch_.write("bad.toml", mission(booster("b", "count = 0\n"))));
-    FAIL() << "count = 0 was accepted";
-  } catch (const io::InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("bad.toml:"), std::string::npos) << what;
-    EXPECT_NE(what.find("'count' must be in [1, 1000], found 0"), std::string::npos) << what;
-  }
+  const std::string what = error_of(mission(booster("b", "count = 0\n")));
+  EXPECT_NE(what.find("bad.toml:"), std::string::npos) << what;
+  EXPECT_NE(what.find("'count' must be in [1, 1000], found 0"), std::string::npos) << what;
 }
 
 }  // namespace
